@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.20)
+project(lucerna VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LC_WERROR "Treat warnings as errors" OFF)
+option(LC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+set(LC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+    -Wno-unused-parameter -Wvla)
+if(LC_WERROR)
+  list(APPEND LC_WARNINGS -Werror)
+endif()
+if(LC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# One static library per layer (src/<module>/CMakeLists.txt); dependencies point downward
+# only, so lucerna_lamp (core + qmc + lamp) links against libc and libm alone.
+function(lc_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  if(NOT M_SOURCES) # a layer not written yet
+    add_library(lc_${name} INTERFACE)
+    target_include_directories(lc_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(lc_${name} INTERFACE ${M_DEPS} m)
+    return()
+  endif()
+  add_library(lc_${name} STATIC ${M_SOURCES})
+  target_include_directories(lc_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(lc_${name} PRIVATE ${LC_WARNINGS})
+  target_link_libraries(lc_${name} PUBLIC ${M_DEPS} m)
+endfunction()
+
+set(LC_MODULES core qmc lamp shade geom accel scene io render)
+set(LC_PRESENT_MODULES)
+foreach(m ${LC_MODULES})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)
+    add_subdirectory(src/${m})
+    list(APPEND LC_PRESENT_MODULES lc_${m})
+  endif()
+endforeach()
+
+# The model alone, for embedding: core + qmc + lamp.
+add_library(lucerna_lamp INTERFACE)
+target_link_libraries(lucerna_lamp INTERFACE lc_lamp lc_qmc lc_core)
+
+# The whole library.
+add_library(lucerna INTERFACE)
+target_link_libraries(lucerna INTERFACE ${LC_PRESENT_MODULES} Threads::Threads m)
+
+file(GLOB LC_CLI_SRC CONFIGURE_DEPENDS tools/lucerna/*.c)
+add_executable(lucerna_cli ${LC_CLI_SRC})
+set_target_properties(lucerna_cli PROPERTIES OUTPUT_NAME lucerna)
+target_compile_options(lucerna_cli PRIVATE ${LC_WARNINGS})
+target_compile_definitions(lucerna_cli PRIVATE LC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lucerna_cli PRIVATE lucerna)
+
+enable_testing()
+add_subdirectory(tests)

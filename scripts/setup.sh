@@ -1,0 +1,21 @@
+#!/bin/sh
+# Installs the Debian 12 packages Lucerna needs to build and test, if any is missing.
+# As root it runs apt-get; otherwise it prints the exact command to run.
+set -eu
+PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev"
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+if [ "$(id -u)" = 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update
+  apt-get install -y --no-install-recommends $missing
+elif command -v sudo >/dev/null 2>&1; then
+  sudo apt-get update && sudo apt-get install -y --no-install-recommends $missing
+else
+  echo "lucerna setup: missing packages:$missing" >&2
+  echo "run as root:  apt-get update && apt-get install -y$missing" >&2
+  exit 1
+fi

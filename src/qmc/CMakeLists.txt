@@ -1,0 +1,2 @@
+file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+lc_module(qmc SOURCES ${SRC} DEPS lc_core)

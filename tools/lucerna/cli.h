@@ -1,0 +1,5 @@
+#ifndef LC_CLI_H
+#define LC_CLI_H
+/* Each command takes argv with argv[0] = the command's name; returns the exit status. */
+int lc_cli_falloff(int argc, char **argv);
+#endif

@@ -1,0 +1,36 @@
+/* The lucerna command: dispatches to one file per command. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char usage[] =
+    "usage: lucerna COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  falloff   print a lamp's distance falloff (scene-format.md section 8)\n"
+    "\n"
+    "  lucerna --version       print the version\n"
+    "  lucerna --help          this text\n"
+    "  lucerna COMMAND --help  the options of COMMAND\n";
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return 2;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--version")) {
+        printf("lucerna %s\n", LC_VERSION);
+        return 0;
+    }
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        fputs(usage, stdout);
+        return 0;
+    }
+    if (!strcmp(cmd, "falloff"))
+        return lc_cli_falloff(argc - 1, argv + 1);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected falloff\n%s", cmd, usage);
+    return 2;
+}
