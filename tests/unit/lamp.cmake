@@ -1,0 +1,1 @@
+lc_test(lamp unit/test_lamp.c unit lc_lamp)
