@@ -1,0 +1,1 @@
+lc_test(accel unit/test_accel.c unit lc_accel Threads::Threads)
