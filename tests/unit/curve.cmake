@@ -1,0 +1,1 @@
+lc_test(curve unit/test_curve.c unit lc_lamp)
