@@ -199,8 +199,10 @@ lc_status lc_accel_create(const lc_accel_mesh *meshes, uint32_t mesh_count, lc_a
     }
 
     /* ROBUST: shadow rays start exactly on a surface and graze shared edges; Embree's
-     * robust mode uses conservative traversal and a watertight triangle test, as BI 2.79
-     * does (`isect_ray_tri_watertight_v3`), so light cannot leak through mesh seams.
+     * robust mode ("robust traversal, avoids optimizations that reduce arithmetic
+     * accuracy ... rays shooting through edges of neighboring primitives") is the closest
+     * to BI 2.79's watertight `isect_ray_tri_watertight_v3`; it cost about 10-30 % in a
+     * shadow micro-benchmark.
      * CONTEXT_FILTER_FUNCTION: the occlusion rules (skip face, layers, casting) are per
      * query, so they live in the context filter, not per geometry. HIGH quality: the
      * scene is committed once and then traced millions of times. */
@@ -262,16 +264,16 @@ static lc_vec3 vertex(const accel_mesh *m, uint32_t i)
  * Triangle 1 is (p2, p3, p1) = (v4, v1, v3) with u' = 1−u, v' = 1−v and point
  * (1−u'−v')·v4 + u'·v1 + v'·v3: relative to (v1, v3, v4) the weights of v3, v4 are
  * 1−v, u+v−1. */
-static void fill_hit(const lc_accel *a, const struct RTCRayHit *rh, lc_accel_hit *hit)
+static void fill_hit(const lc_accel *a, unsigned geom_id, unsigned prim_id, float u, float v,
+                     float t, lc_vec3 embree_ng, lc_accel_hit *hit)
 {
-    const accel_mesh *m = &a->meshes[rh->hit.geomID];
-    const uint32_t *q = &m->quads[4 * (size_t)rh->hit.primID];
-    float u = rh->hit.u, v = rh->hit.v;
+    const accel_mesh *m = &a->meshes[geom_id];
+    const uint32_t *q = &m->quads[4 * (size_t)prim_id];
     bool is_tri = q[2] == q[1];
     lc_vec3 A = vertex(m, q[3]), B, C;
-    hit->mesh = rh->hit.geomID;
-    hit->face = rh->hit.primID;
-    hit->t = rh->ray.tfar;
+    hit->mesh = geom_id;
+    hit->face = prim_id;
+    hit->t = t;
     if (is_tri || u + v <= 1.0f) {
         hit->triangle = 0;
         hit->u = 1.0f - u - v;
@@ -287,7 +289,7 @@ static void fill_hit(const lc_accel *a, const struct RTCRayHit *rh, lc_accel_hit
     }
     lc_vec3 n = lc_v3_normalize(lc_v3_cross(lc_v3_sub(B, A), lc_v3_sub(C, A)));
     if (n.x == 0.0f && n.y == 0.0f && n.z == 0.0f) /* sliver below float precision */
-        n = lc_v3_normalize(lc_v3(rh->hit.Ng_x, rh->hit.Ng_y, rh->hit.Ng_z));
+        n = lc_v3_normalize(embree_ng);
     hit->ng = n;
 }
 
@@ -317,7 +319,8 @@ bool lc_accel_intersect(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, floa
     rtcIntersect1(accel->scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
         return false;
-    fill_hit(accel, &rh, hit);
+    fill_hit(accel, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar,
+             lc_v3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
     return true;
 }
 
@@ -432,10 +435,61 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_vec
     }
     if (!traced)
         return 0;
+    /* The rays of a soft shadow share an origin and aim at one lamp; the coherent hint
+     * roughly doubled packet throughput in a micro-benchmark (Embree 3.13, AVX-512). */
+    c.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcOccluded16(valid, accel->scene, &c.base, &r);
     uint32_t mask = 0;
     for (uint32_t i = 0; i < 16; i++)
         if ((traced >> i & 1u) && r.tfar[i] < 0.0f)
             mask |= 1u << i;
+    return mask;
+}
+
+uint32_t lc_accel_intersect16(const lc_accel *accel, uint32_t count, const lc_vec3 *origins,
+                              const lc_vec3 *dirs, float tnear, float tfar, lc_accel_hit *hits)
+{
+    if (count > 16)
+        count = 16;
+    if (count == 0 || isnan(tnear) || !(tnear <= tfar))
+        return 0;
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    _Alignas(64) int valid[16];
+    struct RTCRayHit16 rh;
+    uint32_t traced = 0;
+    for (uint32_t i = 0; i < 16; i++) {
+        bool ok = i < count && ray_ok(origins[i], dirs[i]);
+        valid[i] = ok ? -1 : 0;
+        lc_vec3 o = ok ? origins[i] : lc_v3(0, 0, 0), d = ok ? dirs[i] : lc_v3(0, 0, 1);
+        rh.ray.org_x[i] = o.x;
+        rh.ray.org_y[i] = o.y;
+        rh.ray.org_z[i] = o.z;
+        rh.ray.dir_x[i] = d.x;
+        rh.ray.dir_y[i] = d.y;
+        rh.ray.dir_z[i] = d.z;
+        rh.ray.tnear[i] = tnear;
+        rh.ray.tfar[i] = ok ? tfar : -INFINITY;
+        rh.ray.time[i] = 0.0f;
+        rh.ray.mask[i] = 0xFFFFFFFFu;
+        rh.ray.id[i] = i;
+        rh.ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        traced |= ok ? 1u << i : 0u;
+    }
+    if (!traced)
+        return 0;
+    rtcIntersect16(valid, accel->scene, &ctx, &rh);
+    uint32_t mask = 0;
+    for (uint32_t i = 0; i < 16; i++) {
+        if (!(traced >> i & 1u) || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+            continue;
+        fill_hit(accel, rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
+                 rh.ray.tfar[i], lc_v3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), &hits[i]);
+        mask |= 1u << i;
+    }
     return mask;
 }

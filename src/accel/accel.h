@@ -64,6 +64,13 @@ void lc_accel_destroy(lc_accel *accel);
 bool lc_accel_intersect(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, float tnear,
                         float tfar, lc_accel_hit *hit);
 
+/* lc_accel_intersect for up to 16 rays sharing tnear and tfar, traced as one coherent
+ * Embree packet (camera rays of a pixel block). Ray i uses origins[i], dirs[i]; on a hit
+ * bit i of the result is set and hits[i] written (hits has room for count entries).
+ * count above 16 is treated as 16. Thread safety: safe concurrently. */
+uint32_t lc_accel_intersect16(const lc_accel *accel, uint32_t count, const lc_vec3 *origins,
+                              const lc_vec3 *dirs, float tnear, float tfar, lc_accel_hit *hits);
+
 /* Shadow test: true if some face hits the ray at t in (0, tfar) (both ends open, as BI
  * 2.79 `0 < t < dist`), on a mesh that casts shadows and whose layer mask shares a bit
  * with layer_mask (pass 0xFFFFFFFF for BI's "all layers", isec.lay = −1), other than

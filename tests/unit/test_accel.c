@@ -374,6 +374,42 @@ static void test_occluded16_agrees(void)
     lc_accel_destroy(a);
 }
 
+/* The packet intersect returns exactly what 16 single queries return. */
+static void test_intersect16_agrees(void)
+{
+    static random_scene s;
+    make_random_scene(&s);
+    lc_accel *a = build(s.am, 3);
+    if (!a)
+        return;
+    int hits = 0, misses = 0, mismatches = 0;
+    for (int batch = 0; batch < 200; batch++) {
+        lc_vec3 o[16], d[16];
+        float tf[16];
+        random_rays(o, d, tf, 16);
+        uint32_t count = batch % 7 == 0 ? (uint32_t)(batch % 16) : 16;
+        float tnear = batch % 2 ? 0.0f : 0.25f, tfar = batch % 3 ? INFINITY : 3.0f;
+        lc_accel_hit h16[16], h1;
+        uint32_t mask = lc_accel_intersect16(a, count, o, d, tnear, tfar, h16);
+        for (uint32_t i = 0; i < 16; i++) {
+            bool single = i < count && lc_accel_intersect(a, o[i], d[i], tnear, tfar, &h1);
+            bool packet = (mask >> i & 1u) != 0;
+            if (single != packet)
+                mismatches++;
+            else if (single && (h1.mesh != h16[i].mesh || h1.face != h16[i].face ||
+                                h1.triangle != h16[i].triangle || fabsf(h1.t - h16[i].t) > 1e-5f ||
+                                fabsf(h1.u - h16[i].u) > 1e-5f || fabsf(h1.v - h16[i].v) > 1e-5f))
+                mismatches++;
+            if (i < count)
+                single ? hits++ : misses++;
+        }
+    }
+    CHECK(mismatches == 0);
+    CHECK(hits > 100);
+    CHECK(misses > 100);
+    lc_accel_destroy(a);
+}
+
 typedef struct thread_job {
     const lc_accel *a;
     const lc_vec3 *o, *d;
@@ -468,6 +504,7 @@ int main(void)
     test_open_near_end();
     test_layers_and_casting();
     test_occluded16_agrees();
+    test_intersect16_agrees();
     test_threads();
     test_empty_and_invalid();
     return lc_check_finish();
