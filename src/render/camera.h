@@ -18,14 +18,16 @@
 #include "core/vec.h"
 #include "lucerna/status.h"
 
-typedef enum lc_camera_type { LC_CAMERA_PERSP = 0, LC_CAMERA_ORTHO = 1 } lc_camera_type;
+/* The render camera keeps its own enum names (the scene model has its own) with Blender's DNA
+ * values, so a scene value converts with a cast. CAM_PERSP 0, CAM_ORTHO 1. */
+typedef enum lc_camera_proj { LC_CAMERA_PROJ_PERSP = 0, LC_CAMERA_PROJ_ORTHO = 1 } lc_camera_proj;
 
-/* Values are Blender's DNA `sensor_fit`. AUTO fits the width when width ≥ height. */
-typedef enum lc_sensor_fit {
-    LC_SENSOR_FIT_AUTO = 0,
-    LC_SENSOR_FIT_HORIZONTAL = 1,
-    LC_SENSOR_FIT_VERTICAL = 2
-} lc_sensor_fit;
+/* DNA `sensor_fit`. AUTO fits the width when width ≥ height. */
+typedef enum lc_camera_fit {
+    LC_CAMERA_FIT_AUTO = 0,
+    LC_CAMERA_FIT_HORIZONTAL = 1,
+    LC_CAMERA_FIT_VERTICAL = 2
+} lc_camera_fit;
 
 /* What one unit of lens shift is worth, in pixels. */
 typedef enum lc_camera_shift_unit {
@@ -35,10 +37,10 @@ typedef enum lc_camera_shift_unit {
 
 /* Inputs, as the scene gives them. */
 typedef struct lc_camera_params {
-    lc_camera_type type;
+    lc_camera_proj type;
     float lens;                          /* mm, perspective */
     float sensor_width, sensor_height;   /* mm */
-    lc_sensor_fit sensor_fit;
+    lc_camera_fit sensor_fit;
     float ortho_scale;                   /* BU across the fitted dimension */
     float shift_x, shift_y;
     float clip_start, clip_end;          /* distances along the camera's −Z */
@@ -49,7 +51,7 @@ typedef struct lc_camera_params {
 
 /* Derived state. Camera space: eye at the origin, looking down −Z, +Y up. */
 typedef struct lc_camera {
-    lc_camera_type type;
+    lc_camera_proj type;
     int width, height;
     bool fit_vertical;        /* the resolved sensor fit */
     float viewfac;            /* pixels across the fitted dimension: width or height (ycor = 1) */

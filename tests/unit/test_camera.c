@@ -77,7 +77,7 @@ static void test_shift(void)
     CHECK_NEAR(xs, 320.0, 1e-3);
 
     /* Vertical fit at 800 × 600: 2.79 shifts by 0.1 × 600 = 60 px, 2.49 still by 80. */
-    p.sensor_fit = LC_SENSOR_FIT_VERTICAL;
+    p.sensor_fit = LC_CAMERA_FIT_VERTICAL;
     cam = make(&p);
     project(&cam, lc_v3(0, 0, -3), &xs, &ys);
     CHECK_NEAR(xs, 340.0, 1e-3);
@@ -87,7 +87,7 @@ static void test_shift(void)
     CHECK_NEAR(xs, 320.0, 1e-3);
 
     /* shift_y moves the point down (ys smaller): 0.1 × 800 = 80 px in 2.49. */
-    p.sensor_fit = LC_SENSOR_FIT_AUTO;
+    p.sensor_fit = LC_CAMERA_FIT_AUTO;
     p.shift_x = 0.0f;
     p.shift_y = 0.1f;
     cam = make(&p);
@@ -110,7 +110,7 @@ static void test_vertical_fit(void)
     float xs, ys;
 
     /* VERTICAL uses sensor_height (18 mm) across the 600 px height. */
-    p.sensor_fit = LC_SENSOR_FIT_VERTICAL;
+    p.sensor_fit = LC_CAMERA_FIT_VERTICAL;
     lc_camera cam = make(&p);
     CHECK(cam.fit_vertical);
     project(&cam, lc_v3(0, 3.0f * 9.0f / 35.0f, -3), &xs, &ys);
@@ -120,7 +120,7 @@ static void test_vertical_fit(void)
     CHECK_NEAR(xs, 800.0, 1e-3);
 
     /* AUTO on a portrait frame fits the height, but with sensor_width (BKE_camera_sensor_size). */
-    p.sensor_fit = LC_SENSOR_FIT_AUTO;
+    p.sensor_fit = LC_CAMERA_FIT_AUTO;
     p.width = 600;
     p.height = 800;
     cam = make(&p);
@@ -131,7 +131,7 @@ static void test_vertical_fit(void)
     CHECK_NEAR(xs, 600.0, 1e-3);
 
     /* HORIZONTAL on the portrait frame: sensor_width across the 600 px width. */
-    p.sensor_fit = LC_SENSOR_FIT_HORIZONTAL;
+    p.sensor_fit = LC_CAMERA_FIT_HORIZONTAL;
     cam = make(&p);
     CHECK(!cam.fit_vertical);
     project(&cam, lc_v3(2.0f * 16.0f / 35.0f, 0, -2), &xs, &ys);
@@ -152,7 +152,7 @@ static void test_ortho(void)
 {
     lc_camera_params p;
     lc_camera_params_default(&p);
-    p.type = LC_CAMERA_ORTHO;
+    p.type = LC_CAMERA_PROJ_ORTHO;
     lc_camera cam = make(&p);
     float xs, ys;
 
@@ -180,7 +180,7 @@ static void test_ortho(void)
     CHECK_NEAR(r.t_max, 100.0, 1e-5);
 
     /* Vertical ortho fit: the scale spans the height. */
-    p.sensor_fit = LC_SENSOR_FIT_VERTICAL;
+    p.sensor_fit = LC_CAMERA_FIT_VERTICAL;
     cam = make(&p);
     project(&cam, lc_v3(4.0f, 3.0f, -1), &xs, &ys);
     CHECK_NEAR(xs, 800.0, 1e-3);
@@ -310,7 +310,7 @@ static void test_round_trip(void)
     CHECK_NEAR(y, 451.5, 2e-3);
 
     /* Ortho round trip with the same placement. */
-    p.type = LC_CAMERA_ORTHO;
+    p.type = LC_CAMERA_PROJ_ORTHO;
     cam = make(&p);
     lc_camera_ray_at(&cam, 654.5f, 77.25f, NULL, &rw);
     CHECK(lc_camera_project(&cam, lc_v3_add(rw.origin, lc_v3_scale(rw.dir, 12.0f)), &xs, &ys, NULL));
