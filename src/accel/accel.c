@@ -25,7 +25,6 @@ struct lc_accel {
     accel_mesh *meshes;
     uint32_t mesh_count;
     atomic_flag error_claimed;     /* the error callback keeps the first message only */
-    enum RTCError error_code;
     char error_message[256];
     atomic_llong memory_bytes;
 };
@@ -74,7 +73,6 @@ static void on_rtc_error(void *user, enum RTCError code, const char *str)
     lc_accel *a = user;
     if (atomic_flag_test_and_set(&a->error_claimed))
         return;
-    a->error_code = code;
     snprintf(a->error_message, sizeof a->error_message, "%s", str ? str : "");
 }
 
