@@ -1,0 +1,1 @@
+lc_test(image images/test_image.c images lc_io)
