@@ -74,30 +74,31 @@ lc_status lc_camera_init(lc_camera *cam, const lc_camera_params *p, lc_diag *dia
     if (p->sensor_fit != LC_CAMERA_FIT_AUTO && p->sensor_fit != LC_CAMERA_FIT_HORIZONTAL &&
         p->sensor_fit != LC_CAMERA_FIT_VERTICAL)
         return INVALID("camera.sensor_fit", "unknown sensor fit %d",
-                           (int)p->sensor_fit);
+                       (int)p->sensor_fit);
     if (p->width < 1 || p->height < 1)
         return INVALID("render.resolution_x",
-                           "expected an output size of at least 1 × 1; got %d × %d", p->width, p->height);
+                       "expected an output size of at least 1 × 1; got %d × %d", p->width, p->height);
     if (!finite_positive(p->lens))
         return INVALID("camera.lens", "expected a lens > 0; got %g", (double)p->lens);
     if (!finite_positive(p->sensor_width))
         return INVALID("camera.sensor_width", "expected a value > 0; got %g",
-                           (double)p->sensor_width);
+                       (double)p->sensor_width);
     if (!finite_positive(p->sensor_height))
         return INVALID("camera.sensor_height", "expected a value > 0; got %g",
-                           (double)p->sensor_height);
+                       (double)p->sensor_height);
     if (!finite_positive(p->ortho_scale))
         return INVALID("camera.ortho_scale", "expected a value > 0; got %g",
-                           (double)p->ortho_scale);
+                       (double)p->ortho_scale);
     if (!isfinite(p->shift_x) || !isfinite(p->shift_y))
         return INVALID(isfinite(p->shift_x) ? "camera.shift_y" : "camera.shift_x",
-                           "expected a finite shift");
+                       "expected a finite shift");
     if (!finite_positive(p->clip_start))
         return INVALID("camera.clip_start", "expected a value > 0; got %g",
-                           (double)p->clip_start);
+                       (double)p->clip_start);
     if (!isfinite(p->clip_end) || !(p->clip_end > p->clip_start))
         return INVALID("camera.clip_end",
-                           "expected a value > clip_start (%g); got %g", (double)p->clip_start, (double)p->clip_end);
+                       "expected a value > clip_start (%g); got %g", (double)p->clip_start,
+                       (double)p->clip_end);
     for (int c = 0; c < 4; c++)
         for (int r = 0; r < 4; r++)
             if (!isfinite(p->world_from_camera.m[c][r]))
