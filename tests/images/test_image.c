@@ -435,8 +435,28 @@ static void test_exr(void)
         /* The OpenEXR magic number 20000630 = 0x01312f76, little-endian. */
         CHECK(raw && size > 4 && raw[0] == 0x76 && raw[1] == 0x2f && raw[2] == 0x31 &&
               raw[3] == 0x01);
-        if (pass) /* uncompressed: at least the 3404 floats of pixel data */
-            CHECK(size > bytes);
+        if (pass && raw) {
+            /* Uncompressed, one scanline a chunk: int32 y, int32 byte count, then the line's
+             * A, B, G, R values in turn (channels sorted by name), little-endian. Look for
+             * line 5 of the image, built here byte by byte. */
+            enum { LINE = 8 + 37 * 16 };
+            unsigned char want[LINE];
+            uint32_t head[2] = {5, 37 * 16};
+            for (int k = 0; k < 8; k++)
+                want[k] = (unsigned char)(head[k / 4] >> (8 * (k % 4)));
+            static const int order[4] = {3, 2, 1, 0}; /* A, B, G, R */
+            for (int c = 0; c < 4; c++)
+                for (int x = 0; x < 37; x++) {
+                    uint32_t u;
+                    memcpy(&u, &lc_image_pixel(img, x, 5)[order[c]], 4);
+                    for (int k = 0; k < 4; k++)
+                        want[8 + 4 * (37 * c + x) + k] = (unsigned char)(u >> (8 * k));
+                }
+            int found = 0;
+            for (size_t at = 0; !found && size >= LINE && at <= size - LINE; at++)
+                found = memcmp(raw + at, want, LINE) == 0;
+            CHECK(found);
+        }
         free(raw);
     }
     lc_image_destroy(img);
