@@ -1,0 +1,87 @@
+/* Lucerna — scenes: loading, --set overrides and validation (scene-format.md §1–§7).
+ *
+ * A scene is loaded from YAML or JSON, the --set overrides are grafted onto the parsed
+ * tree, and the result is validated as a whole; a scene that loads is complete and valid
+ * (every default filled in, every lamp curve built). Errors go into the caller's lc_diag
+ * as "file:line:column: error: key.path: expected …; got …" (lc_diag_format), where file is
+ * the scene path as given, or "--set:N" for the N-th override (line 1, the column counted in
+ * its VALUE text). Every non-OK status from a loading function is a problem with the scene
+ * or a file it references (the CLI's exit status 2): LC_ERROR_IO when the scene file
+ * cannot be read, LC_ERROR_NOMEM when memory ran out, LC_ERROR_INVALID otherwise. Mesh
+ * files are only checked to open; importing them is the caller's job.
+ *
+ * The loaders never print, never abort, never recurse without bound, and free everything
+ * they allocated on every error path. A loaded lc_scene is immutable: any number of threads
+ * may read it at once. */
+#ifndef LUCERNA_SCENE_H
+#define LUCERNA_SCENE_H
+
+#include <stddef.h>
+
+#include "lucerna/lamp.h"
+#include "lucerna/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct lc_scene lc_scene;
+
+/* Loads the scene file `path`, applies `sets` ("KEY=VALUE" strings, `set_count` of them,
+ * in order; a later one wins) and validates. On success *out owns a new scene (free with
+ * lc_scene_destroy); on failure *out is NULL and diag (which may be NULL) says why.
+ * KEY is a dotted path whose list items are named by their `name`
+ * (objects.Lamp.lamp.distance) or, failing that, by a 0-based index; a missing mapping key
+ * is created with its parent mappings, a missing list item is an error. VALUE is a YAML
+ * scalar or flow value ([1, 0, 0], {points: [[0, 1], [1, 0]]}). */
+lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
+                        lc_scene **out, lc_diag *diag);
+
+/* As lc_scene_load from NUL-terminated text; `name_for_diags` is the file name errors cite
+ * and the base of relative mesh file paths (its folder; the current folder if it has no
+ * '/'). */
+lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
+                               const char *const *sets, int set_count, lc_scene **out,
+                               lc_diag *diag);
+
+/* As lc_scene_load_string from `size` bytes that need not be NUL-terminated (fuzzing). */
+lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_for_diags,
+                               const char *const *sets, int set_count, lc_scene **out,
+                               lc_diag *diag);
+
+/* Frees a scene; NULL is a no-op. */
+void lc_scene_destroy(lc_scene *scene);
+
+/* The scene's `compat`. */
+lc_compat lc_scene_compat(const lc_scene *scene);
+
+/* The output image size: max(1, floor(resolution × percentage / 100)) per axis. */
+void lc_scene_output_size(const lc_scene *scene, int *width, int *height);
+
+/* render.threads (0 = all cores). */
+int lc_scene_threads(const lc_scene *scene);
+
+/* Objects in file order; names are owned by the scene. */
+int lc_scene_object_count(const lc_scene *scene);
+const char *lc_scene_object_name(const lc_scene *scene, int index);
+
+/* The lamp of the LAMP object named `name`, or NULL if there is none (or the object is a
+ * mesh). The pointer lives as long as the scene; its curve is built. */
+const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name);
+
+/* Parses a compat value: "2.49" or "2.79" (also "2.490" and the like: compared as numbers).
+ * Returns LC_ERROR_INVALID for anything else, leaving *out alone. */
+lc_status lc_compat_parse(const char *text, lc_compat *out);
+
+/* Applies "KEY=VALUE" overrides to `lamp` as if they were keys of a scene's `lamp`
+ * mapping (distance=10, falloff_curve={points: [[0,1],[1,0]], handle_types: [AUTO,
+ * VECTOR]}, falloff_curve.extend=HORIZONTAL), validated exactly like one; keys not named
+ * keep their value in *lamp. Errors cite "--set:N". On success the curve is rebuilt; on
+ * failure *lamp is unchanged. */
+lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const *sets,
+                             int set_count, lc_diag *diag);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

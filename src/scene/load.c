@@ -1,0 +1,889 @@
+/* The scene loader: YAML tree → --set grafts → validation into struct lc_scene
+ * (scene-format.md §1–§7). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/diag.h"
+#include "scene/scene.h"
+#include "scene/values.h"
+
+enum { LC_SCENE_FILE_MAX = 1 << 30, LC_SCENE_MESH_MAX_VERTICES = 1 << 24 };
+
+static const char *const top_keys[] = {"format", "compat", "render", "world", "camera",
+                                       "materials", "objects", NULL};
+static const char *const render_keys[] = {
+    "resolution_x", "resolution_y", "resolution_percentage", "use_antialiasing",
+    "antialiasing_samples", "pixel_filter_type", "filter_size", "use_shadows", "use_raytrace",
+    "layers", "color_management", "dither_intensity", "seed", "threads", NULL};
+static const char *const world_keys[] = {"horizon_color", "zenith_color", "use_sky_blend",
+                                         "ambient_color", NULL};
+static const char *const camera_keys[] = {
+    "type", "lens", "sensor_width", "sensor_height", "sensor_fit", "ortho_scale", "shift_x",
+    "shift_y", "clip_start", "clip_end", "location", "rotation_euler", "look_at", NULL};
+static const char *const material_keys[] = {
+    "name", "diffuse_color", "diffuse_intensity", "diffuse_shader", "roughness",
+    "diffuse_toon_size", "diffuse_toon_smooth", "darkness", "diffuse_fresnel",
+    "diffuse_fresnel_factor", "specular_color", "specular_intensity", "specular_hardness",
+    "specular_shader", "specular_ior", "specular_toon_size", "specular_toon_smooth",
+    "specular_slope", "ambient", "emit", "use_shadeless", "use_shadows", "use_cast_shadows",
+    "use_ray_shadow_bias", "use_full_oversampling", NULL};
+static const char *const mesh_object_keys[] = {"name", "type", "location", "rotation_euler",
+                                               "scale", "look_at", "layers", "material",
+                                               "use_smooth", "mesh", NULL};
+static const char *const lamp_object_keys[] = {"name", "type", "location", "rotation_euler",
+                                               "scale", "look_at", "layers", "lamp", NULL};
+static const char *const any_object_keys[] = {"name", "type", "location", "rotation_euler",
+                                              "scale", "look_at", "layers", "material",
+                                              "use_smooth", "mesh", "lamp", NULL};
+
+static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
+                                           "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
+static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
+static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
+static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
+static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
+                                                   "FRESNEL", NULL};
+static const char *const specular_shader_names[] = {"COOKTORR", "PHONG", "BLINN", "TOON",
+                                                    "WARDISO", NULL};
+static const char *const object_type_names[] = {"MESH", "LAMP", NULL};
+static const char *const primitive_names[] = {"PLANE", "CUBE", "UV_SPHERE", "ICO_SPHERE",
+                                              "CYLINDER", "GRID", NULL};
+static const char *const *const primitive_keys[] = {
+    (const char *const[]){"primitive", "radius", NULL},
+    (const char *const[]){"primitive", "radius", NULL},
+    (const char *const[]){"primitive", "segments", "ring_count", "size", NULL},
+    (const char *const[]){"primitive", "subdivisions", "size", NULL},
+    (const char *const[]){"primitive", "vertices", "radius", "depth", NULL},
+    (const char *const[]){"primitive", "x_subdivisions", "y_subdivisions", "radius", NULL},
+};
+static const char *const inline_mesh_keys[] = {"vertices", "faces", NULL};
+static const char *const file_mesh_keys[] = {"file", NULL};
+static const char *const any_mesh_keys[] = {"primitive", "vertices", "faces", "file", NULL};
+
+/* strdup is POSIX, not C11. */
+static char *copy_string(const char *text)
+{
+    size_t n = strlen(text) + 1;
+    char *copy = malloc(n);
+    if (copy)
+        memcpy(copy, text, n);
+    return copy;
+}
+
+static lc_range closed(double lo, double hi)
+{
+    return (lc_range){lo, hi, false, false};
+}
+
+lc_status lc_compat_parse(const char *text, lc_compat *out)
+{
+    if (!text)
+        return LC_ERROR_INVALID;
+    lc_yaml_node n = {.kind = LC_YAML_SCALAR, .text = (char *)text, .length = strlen(text),
+                      .plain = true};
+    double v;
+    if (!lc_scalar_number(&n, &v))
+        return LC_ERROR_INVALID;
+    /* Both spellings are decimal fractions: compare with a tolerance. */
+    if (fabs(v - 2.49) < 1e-9)
+        *out = LC_COMPAT_249;
+    else if (fabs(v - 2.79) < 1e-9)
+        *out = LC_COMPAT_279;
+    else
+        return LC_ERROR_INVALID;
+    return LC_OK;
+}
+
+static void render_defaults(lc_render_settings *r, lc_compat compat)
+{
+    bool new = compat == LC_COMPAT_279;
+    memset(r, 0, sizeof *r);
+    r->resolution_x = new ? 1920 : 800;
+    r->resolution_y = new ? 1080 : 600;
+    r->resolution_percentage = new ? 50 : 100;
+    r->use_antialiasing = true;
+    r->antialiasing_samples = 8;
+    r->pixel_filter_type = new ? LC_PIXEL_FILTER_MITCHELL : LC_PIXEL_FILTER_GAUSSIAN;
+    r->filter_size = 1.0f;
+    r->use_shadows = true;
+    r->use_raytrace = true;
+    r->layers = 1u;
+    r->color_management = new ? LC_COLOR_MANAGEMENT_SRGB : LC_COLOR_MANAGEMENT_NONE;
+}
+
+static void world_defaults(lc_world *w, lc_compat compat)
+{
+    memset(w, 0, sizeof *w);
+    if (compat == LC_COMPAT_279) {
+        w->horizon_color[0] = w->horizon_color[1] = w->horizon_color[2] = 0.0509f;
+        w->zenith_color[0] = w->zenith_color[1] = w->zenith_color[2] = 0.01f;
+    } else {
+        w->horizon_color[0] = 0.0566f;
+        w->horizon_color[1] = 0.2208f;
+        w->horizon_color[2] = 0.4f;
+        w->zenith_color[0] = w->zenith_color[1] = w->zenith_color[2] = 0.1f;
+    }
+}
+
+static void camera_defaults(lc_scene_camera *cam)
+{
+    memset(cam, 0, sizeof *cam);
+    cam->type = LC_SCENE_CAMERA_PERSP;
+    cam->lens = 35.0f;
+    cam->sensor_width = 32.0f;
+    cam->sensor_height = 18.0f;
+    cam->sensor_fit = LC_SCENE_SENSOR_FIT_AUTO;
+    cam->ortho_scale = 6.0f;
+    cam->clip_start = 0.1f;
+    cam->clip_end = 100.0f;
+    /* The startup scene's camera. */
+    cam->location[0] = 7.4811f;
+    cam->location[1] = -6.5076f;
+    cam->location[2] = 5.3437f;
+    cam->rotation_euler[0] = 1.1093f;
+    cam->rotation_euler[1] = 0.0108f;
+    cam->rotation_euler[2] = 0.8149f;
+}
+
+/* Output size per axis: max(1, floor(resolution × percentage / 100)). */
+static int scaled(int resolution, int percentage)
+{
+    long long v = (long long)resolution * percentage / 100;
+    return v < 1 ? 1 : (int)v;
+}
+
+static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_settings *r)
+{
+    int filter = (int)r->pixel_filter_type, cm = (int)r->color_management;
+    long long seed = r->seed;
+    bool ok = !map ||
+              (lc_check_keys(c, map, "render", render_keys) &&
+               lc_get_int(c, map, "render", "resolution_x", 1, 65536, &r->resolution_x) &&
+               lc_get_int(c, map, "render", "resolution_y", 1, 65536, &r->resolution_y) &&
+               lc_get_int(c, map, "render", "resolution_percentage", 1, 100,
+                          &r->resolution_percentage) &&
+               lc_get_bool(c, map, "render", "use_antialiasing", &r->use_antialiasing) &&
+               lc_get_enum(c, map, "render", "pixel_filter_type", filter_names, &filter) &&
+               lc_get_float(c, map, "render", "filter_size", closed(0.5, 1.5), &r->filter_size) &&
+               lc_get_bool(c, map, "render", "use_shadows", &r->use_shadows) &&
+               lc_get_bool(c, map, "render", "use_raytrace", &r->use_raytrace) &&
+               lc_get_layers(c, map, "render", "layers", &r->layers) &&
+               lc_get_enum(c, map, "render", "color_management", color_management_names, &cm) &&
+               lc_get_float(c, map, "render", "dither_intensity", closed(0, 2),
+                            &r->dither_intensity) &&
+               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads));
+    if (ok && map) {
+        const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
+        if (n) {
+            long long s;
+            double v;
+            if (!lc_scalar_number(n, &v) || (v != 5 && v != 8 && v != 11 && v != 16)) {
+                char got[320];
+                lc_describe(n, got, sizeof got);
+                ok = lc_fail(c, n, "render.antialiasing_samples",
+                             "expected one of 5, 8, 11, 16; got %s", got);
+            } else if (lc_read_int(c, n, "render.antialiasing_samples", 5, 16, &s)) {
+                r->antialiasing_samples = (int)s;
+            } else {
+                ok = false;
+            }
+        }
+        n = lc_yaml_get(map, "seed");
+        if (ok && n && lc_read_int(c, n, "render.seed", 0, 4294967295LL, &seed))
+            r->seed = (uint32_t)seed;
+        else if (n)
+            ok = false;
+    }
+    if (!ok)
+        return false;
+    r->pixel_filter_type = (lc_pixel_filter)filter;
+    r->color_management = (lc_color_management)cm;
+    r->width = scaled(r->resolution_x, r->resolution_percentage);
+    r->height = scaled(r->resolution_y, r->resolution_percentage);
+    if ((long long)r->width * r->height > LC_SCENE_MAX_PIXELS) {
+        const lc_yaml_node *at = lc_yaml_get(map, "resolution_x");
+        if (!at)
+            at = lc_yaml_get(map, "resolution_y");
+        if (!at)
+            at = map;
+        return lc_fail(c, at, "render.resolution_x",
+                       "expected an output frame of at most 2^28 pixels; got %d x %d = %lld",
+                       r->width, r->height, (long long)r->width * r->height);
+    }
+    return true;
+}
+
+static bool parse_world(lc_load_ctx *c, const lc_yaml_node *map, lc_world *w)
+{
+    return !map || (lc_check_keys(c, map, "world", world_keys) &&
+                    lc_get_floats(c, map, "world", "horizon_color", 3, LC_RANGE_NONNEG, w->horizon_color) &&
+                    lc_get_floats(c, map, "world", "zenith_color", 3, LC_RANGE_NONNEG, w->zenith_color) &&
+                    lc_get_bool(c, map, "world", "use_sky_blend", &w->use_sky_blend) &&
+                    lc_get_floats(c, map, "world", "ambient_color", 3, LC_RANGE_NONNEG, w->ambient_color));
+}
+
+/* look_at replaces rotation_euler; giving both is ambiguous. */
+static bool parse_look_at(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                          const float location[3], bool *has, float out[3])
+{
+    const lc_yaml_node *n = lc_yaml_get(map, "look_at");
+    if (!n)
+        return true;
+    char p[LC_DIAG_PATH_MAX];
+    lc_path_key(p, path, "look_at");
+    if (lc_yaml_get(map, "rotation_euler"))
+        return lc_fail(c, n, p, "expected either rotation_euler or look_at; got both");
+    if (!lc_read_floats(c, n, p, 3, LC_RANGE_ANY, out))
+        return false;
+    if (out[0] == location[0] && out[1] == location[1] && out[2] == location[2])
+        return lc_fail(c, n, p, "expected a target other than the location; got [%g, %g, %g]",
+                       (double)out[0], (double)out[1], (double)out[2]);
+    *has = true;
+    return true;
+}
+
+static bool parse_camera(lc_load_ctx *c, const lc_yaml_node *map, lc_scene_camera *cam)
+{
+    if (!map)
+        return true;
+    int type = (int)cam->type, fit = (int)cam->sensor_fit;
+    bool ok = lc_check_keys(c, map, "camera", camera_keys) &&
+              lc_get_enum(c, map, "camera", "type", camera_type_names, &type) &&
+              lc_get_float(c, map, "camera", "lens", closed(1, 5000), &cam->lens) &&
+              lc_get_float(c, map, "camera", "sensor_width", LC_RANGE_POS, &cam->sensor_width) &&
+              lc_get_float(c, map, "camera", "sensor_height", LC_RANGE_POS, &cam->sensor_height) &&
+              lc_get_enum(c, map, "camera", "sensor_fit", sensor_fit_names, &fit) &&
+              lc_get_float(c, map, "camera", "ortho_scale", LC_RANGE_POS, &cam->ortho_scale) &&
+              lc_get_float(c, map, "camera", "shift_x", LC_RANGE_ANY, &cam->shift_x) &&
+              lc_get_float(c, map, "camera", "shift_y", LC_RANGE_ANY, &cam->shift_y) &&
+              lc_get_float(c, map, "camera", "clip_start", LC_RANGE_POS, &cam->clip_start) &&
+              lc_get_float(c, map, "camera", "clip_end", LC_RANGE_POS, &cam->clip_end) &&
+              lc_get_floats(c, map, "camera", "location", 3, LC_RANGE_ANY, cam->location) &&
+              lc_get_floats(c, map, "camera", "rotation_euler", 3, LC_RANGE_ANY, cam->rotation_euler) &&
+              parse_look_at(c, map, "camera", cam->location, &cam->has_look_at, cam->look_at);
+    if (!ok)
+        return false;
+    if (!(cam->clip_start < cam->clip_end)) {
+        const lc_yaml_node *at = lc_yaml_get(map, "clip_end");
+        const char *p = "camera.clip_end";
+        if (!at) {
+            at = lc_yaml_get(map, "clip_start");
+            p = "camera.clip_start";
+        }
+        return lc_fail(c, at, p, "expected clip_start < clip_end; got clip_start %g, clip_end %g",
+                       (double)cam->clip_start, (double)cam->clip_end);
+    }
+    cam->type = (lc_scene_camera_type)type;
+    cam->sensor_fit = (lc_scene_sensor_fit)fit;
+    return true;
+}
+
+/* The name at `map.name`, unique among names[0 … count). */
+static bool parse_unique_name(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                              char *const *names, int count, const char *what, char **out)
+{
+    const lc_yaml_node *n;
+    char p[LC_DIAG_PATH_MAX];
+    const char *name;
+    lc_path_key(p, path, "name");
+    if (!lc_require(c, map, path, "name", &n) || !lc_read_name(c, n, p, &name))
+        return false;
+    for (int i = 0; i < count; i++)
+        if (!strcmp(names[i], name))
+            return lc_fail(c, n, p, "expected a unique %s name; got \"%s\" a second time", what,
+                           name);
+    if (!(*out = copy_string(name)))
+        return lc_fail_nomem(c, n, p);
+    return true;
+}
+
+static bool parse_material(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                           lc_material *m)
+{
+    int diff = (int)m->diffuse_shader, spec = (int)m->specular_shader;
+    bool ok = lc_get_floats(c, map, path, "diffuse_color", 3, LC_RANGE_NONNEG, m->diffuse_color) &&
+              lc_get_float(c, map, path, "diffuse_intensity", LC_RANGE_UNIT, &m->diffuse_intensity) &&
+              lc_get_enum(c, map, path, "diffuse_shader", diffuse_shader_names, &diff) &&
+              lc_get_float(c, map, path, "roughness", closed(0, 3.14), &m->roughness) &&
+              lc_get_float(c, map, path, "diffuse_toon_size", closed(0, 3.14), &m->diffuse_toon_size) &&
+              lc_get_float(c, map, path, "diffuse_toon_smooth", LC_RANGE_UNIT, &m->diffuse_toon_smooth) &&
+              lc_get_float(c, map, path, "darkness", closed(0, 2), &m->darkness) &&
+              lc_get_float(c, map, path, "diffuse_fresnel", closed(0, 5), &m->diffuse_fresnel) &&
+              lc_get_float(c, map, path, "diffuse_fresnel_factor", closed(0, 5), &m->diffuse_fresnel_factor) &&
+              lc_get_floats(c, map, path, "specular_color", 3, LC_RANGE_NONNEG, m->specular_color) &&
+              lc_get_float(c, map, path, "specular_intensity", closed(0, 2), &m->specular_intensity) &&
+              lc_get_int(c, map, path, "specular_hardness", 1, 511, &m->specular_hardness) &&
+              lc_get_enum(c, map, path, "specular_shader", specular_shader_names, &spec) &&
+              lc_get_float(c, map, path, "specular_ior", closed(1, 10), &m->specular_ior) &&
+              lc_get_float(c, map, path, "specular_toon_size", closed(0, 1.53), &m->specular_toon_size) &&
+              lc_get_float(c, map, path, "specular_toon_smooth", LC_RANGE_UNIT, &m->specular_toon_smooth) &&
+              lc_get_float(c, map, path, "specular_slope", closed(0, 0.4), &m->specular_slope) &&
+              lc_get_float(c, map, path, "ambient", LC_RANGE_UNIT, &m->ambient) &&
+              lc_get_float(c, map, path, "emit", LC_RANGE_NONNEG, &m->emit) &&
+              lc_get_bool(c, map, path, "use_shadeless", &m->use_shadeless) &&
+              lc_get_bool(c, map, path, "use_shadows", &m->use_shadows) &&
+              lc_get_bool(c, map, path, "use_cast_shadows", &m->use_cast_shadows) &&
+              lc_get_bool(c, map, path, "use_ray_shadow_bias", &m->use_ray_shadow_bias) &&
+              lc_get_bool(c, map, path, "use_full_oversampling", &m->use_full_oversampling);
+    m->diffuse_shader = (lc_diffuse_shader)diff;
+    m->specular_shader = (lc_specular_shader)spec;
+    return ok;
+}
+
+static bool parse_materials(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s)
+{
+    if (!seq)
+        return true;
+    if (seq->kind != LC_YAML_SEQUENCE) {
+        char got[320];
+        lc_describe(seq, got, sizeof got);
+        return lc_fail(c, seq, "materials", "expected a list of materials; got %s", got);
+    }
+    if (seq->count > 65536)
+        return lc_fail(c, seq, "materials", "expected at most 65536 materials; got %zu", seq->count);
+    s->materials = calloc(seq->count ? seq->count : 1, sizeof *s->materials);
+    s->material_names = calloc(seq->count ? seq->count : 1, sizeof *s->material_names);
+    if (!s->materials || !s->material_names)
+        return lc_fail_nomem(c, seq, "materials");
+    for (size_t i = 0; i < seq->count; i++) {
+        char p[LC_DIAG_PATH_MAX];
+        lc_path_index(p, "materials", i);
+        const lc_yaml_node *map = seq->items[i];
+        if (!lc_check_keys(c, map, p, material_keys) ||
+            !parse_unique_name(c, map, p, s->material_names, s->material_count, "material",
+                               &s->material_names[i]))
+            return false;
+        s->material_count++;
+        lc_material_init(&s->materials[i], c->compat);
+        if (!parse_material(c, map, p, &s->materials[i]))
+            return false;
+    }
+    return true;
+}
+
+static bool is_absolute(const char *path)
+{
+    return path[0] == '/';
+}
+
+static bool parse_mesh_file(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                            const char *folder, lc_scene_mesh *mesh)
+{
+    char p[LC_DIAG_PATH_MAX];
+    const char *name;
+    const lc_yaml_node *n = lc_yaml_get(map, "file");
+    lc_path_key(p, path, "file");
+    if (!lc_read_name(c, n, p, &name))
+        return false;
+    size_t len = strlen(folder) + strlen(name) + 2;
+    mesh->file = malloc(len);
+    if (!mesh->file)
+        return lc_fail_nomem(c, n, p);
+    if (is_absolute(name) || !folder[0])
+        snprintf(mesh->file, len, "%s", name);
+    else
+        snprintf(mesh->file, len, "%s/%s", folder, name);
+    /* Only check that it reads (a folder opens but does not read); importing is io's job. */
+    errno = 0;
+    FILE *f = fopen(mesh->file, "rb");
+    int err = errno;
+    if (f) {
+        (void)fgetc(f);
+        if (ferror(f))
+            err = errno ? errno : EIO;
+        else
+            err = 0;
+        fclose(f);
+    }
+    if (!f || err) {
+        char got[320];
+        lc_describe(n, got, sizeof got);
+        return lc_fail(c, n, p, "expected a readable mesh file; got %s (%s: %s)", got,
+                       mesh->file, strerror(err ? err : ENOENT));
+    }
+    mesh->source = LC_MESH_FILE;
+    return true;
+}
+
+static bool parse_mesh_inline(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                              lc_scene_mesh *mesh)
+{
+    const lc_yaml_node *verts, *faces;
+    char pv[LC_DIAG_PATH_MAX], pf[LC_DIAG_PATH_MAX], got[320];
+    if (!lc_require(c, map, path, "vertices", &verts) || !lc_require(c, map, path, "faces", &faces))
+        return false;
+    lc_path_key(pv, path, "vertices");
+    lc_path_key(pf, path, "faces");
+    if (verts->kind != LC_YAML_SEQUENCE || verts->count > LC_SCENE_MESH_MAX_VERTICES) {
+        lc_describe(verts, got, sizeof got);
+        return lc_fail(c, verts, pv, "expected a list of at most %d vertices [x, y, z]; got %s",
+                       LC_SCENE_MESH_MAX_VERTICES, got);
+    }
+    if (faces->kind != LC_YAML_SEQUENCE || faces->count > LC_SCENE_MESH_MAX_VERTICES) {
+        lc_describe(faces, got, sizeof got);
+        return lc_fail(c, faces, pf, "expected a list of at most %d faces [i, j, k, ...]; got %s",
+                       LC_SCENE_MESH_MAX_VERTICES, got);
+    }
+    mesh->source = LC_MESH_INLINE;
+    mesh->positions = malloc((verts->count ? verts->count : 1) * 3 * sizeof(float));
+    mesh->face_starts = malloc((faces->count + 1) * sizeof(uint32_t));
+    if (!mesh->positions || !mesh->face_starts)
+        return lc_fail_nomem(c, map, path);
+    for (size_t i = 0; i < verts->count; i++) {
+        char p[LC_DIAG_PATH_MAX];
+        lc_path_index(p, pv, i);
+        if (!lc_read_floats(c, verts->items[i], p, 3, LC_RANGE_ANY, &mesh->positions[3 * i]))
+            return false;
+    }
+    mesh->vertex_count = (uint32_t)verts->count;
+    size_t total = 0;
+    for (size_t f = 0; f < faces->count; f++) {
+        const lc_yaml_node *face = faces->items[f];
+        if (face->kind != LC_YAML_SEQUENCE || face->count < 3) {
+            char p[LC_DIAG_PATH_MAX];
+            lc_path_index(p, pf, f);
+            lc_describe(face, got, sizeof got);
+            return lc_fail(c, face, p, "expected a list of 3 or more vertex indices; got %s", got);
+        }
+        total += face->count;
+        if (total > (size_t)LC_SCENE_MESH_MAX_VERTICES * 4)
+            return lc_fail(c, face, pf, "expected at most %d face corners in all; got more",
+                           LC_SCENE_MESH_MAX_VERTICES * 4);
+    }
+    mesh->face_indices = malloc((total ? total : 1) * sizeof(uint32_t));
+    if (!mesh->face_indices)
+        return lc_fail_nomem(c, faces, pf);
+    size_t k = 0;
+    for (size_t f = 0; f < faces->count; f++) {
+        const lc_yaml_node *face = faces->items[f];
+        char p[LC_DIAG_PATH_MAX];
+        lc_path_index(p, pf, f);
+        mesh->face_starts[f] = (uint32_t)k;
+        for (size_t j = 0; j < face->count; j++) {
+            char pj[LC_DIAG_PATH_MAX];
+            long long idx;
+            lc_path_index(pj, p, j);
+            if (mesh->vertex_count == 0) {
+                lc_describe(face->items[j], got, sizeof got);
+                return lc_fail(c, face->items[j], pj, "expected a vertex index; got %s (the mesh has no vertices)", got);
+            }
+            if (!lc_read_int(c, face->items[j], pj, 0, (long long)mesh->vertex_count - 1, &idx))
+                return false;
+            mesh->face_indices[k++] = (uint32_t)idx;
+        }
+    }
+    mesh->face_starts[faces->count] = (uint32_t)k;
+    mesh->face_count = (uint32_t)faces->count;
+    return true;
+}
+
+static bool parse_primitive(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                            lc_scene_mesh *mesh)
+{
+    int kind;
+    lc_primitive *q = &mesh->primitive;
+    if (!lc_get_enum(c, map, path, "primitive", primitive_names, &kind) ||
+        !lc_check_keys(c, map, path, primitive_keys[kind]))
+        return false;
+    mesh->source = LC_MESH_PRIMITIVE;
+    *q = lc_primitive_default((lc_primitive_type)kind);
+    double vertices = 0;
+    bool ok = true;
+    switch (q->type) {
+    case LC_PRIMITIVE_PLANE:
+    case LC_PRIMITIVE_CUBE:
+        ok = lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius);
+        break;
+    case LC_PRIMITIVE_UV_SPHERE:
+        ok = lc_get_int(c, map, path, "segments", 3, 100000, &q->segments) &&
+             lc_get_int(c, map, path, "ring_count", 3, 100000, &q->ring_count) &&
+             lc_get_float(c, map, path, "size", LC_RANGE_POS, &q->size);
+        vertices = (double)q->segments * (q->ring_count - 1) + 2;
+        break;
+    case LC_PRIMITIVE_ICO_SPHERE:
+        ok = lc_get_int(c, map, path, "subdivisions", 1, 10, &q->subdivisions) &&
+             lc_get_float(c, map, path, "size", LC_RANGE_POS, &q->size);
+        vertices = 10.0 * pow(4.0, q->subdivisions - 1) + 2;
+        break;
+    case LC_PRIMITIVE_CYLINDER:
+        ok = lc_get_int(c, map, path, "vertices", 3, 10000000, &q->vertices) &&
+             lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius) &&
+             lc_get_float(c, map, path, "depth", LC_RANGE_POS, &q->depth);
+        vertices = 2.0 * q->vertices;
+        break;
+    case LC_PRIMITIVE_GRID:
+        ok = lc_get_int(c, map, path, "x_subdivisions", 2, 10000000, &q->x_subdivisions) &&
+             lc_get_int(c, map, path, "y_subdivisions", 2, 10000000, &q->y_subdivisions) &&
+             lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius);
+        vertices = (double)q->x_subdivisions * q->y_subdivisions;
+        break;
+    }
+    if (ok && vertices > LC_SCENE_MESH_MAX_VERTICES)
+        return lc_fail(c, map, path, "expected a mesh of at most %d vertices; got %.0f",
+                       LC_SCENE_MESH_MAX_VERTICES, vertices);
+    return ok;
+}
+
+static bool parse_mesh(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                       const char *folder, lc_scene_mesh *mesh)
+{
+    if (!lc_expect_map(c, map, path))
+        return false;
+    mesh->line = map->line;
+    mesh->column = map->column;
+    if (lc_yaml_get(map, "primitive"))
+        return parse_primitive(c, map, path, mesh);
+    if (lc_yaml_get(map, "file"))
+        return lc_check_keys(c, map, path, file_mesh_keys) &&
+               parse_mesh_file(c, map, path, folder, mesh);
+    if (lc_yaml_get(map, "vertices") || lc_yaml_get(map, "faces"))
+        return lc_check_keys(c, map, path, inline_mesh_keys) &&
+               parse_mesh_inline(c, map, path, mesh);
+    if (!lc_check_keys(c, map, path, any_mesh_keys))
+        return false;
+    return lc_fail(c, map, path, "expected a mesh given by `primitive`, `vertices` and `faces`, or `file`; got %s",
+                   map->count ? "none of them" : "an empty mapping");
+}
+
+static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                         lc_scene *s, const char *folder, lc_object *o)
+{
+    const lc_yaml_node *tn;
+    int type;
+    char p[LC_DIAG_PATH_MAX];
+    if (!lc_check_keys(c, map, path, any_object_keys))
+        return false;
+    char **names = malloc((size_t)(s->object_count ? s->object_count : 1) * sizeof *names);
+    if (!names)
+        return lc_fail_nomem(c, map, path);
+    for (int i = 0; i < s->object_count; i++)
+        names[i] = s->objects[i].name;
+    bool ok = parse_unique_name(c, map, path, names, s->object_count, "object", &o->name);
+    free(names);
+    if (!ok)
+        return false;
+    lc_path_key(p, path, "type");
+    if (!lc_require(c, map, path, "type", &tn) || !lc_read_enum(c, tn, p, object_type_names, &type))
+        return false;
+    o->type = (lc_object_type)type;
+    /* Keys of the other type are reported as unknown for this one. */
+    if (!lc_check_keys(c, map, path, o->type == LC_OBJECT_MESH ? mesh_object_keys : lamp_object_keys))
+        return false;
+    o->scale[0] = o->scale[1] = o->scale[2] = 1.0f;
+    o->layers = 1u;
+    o->material = -1;
+    if (!lc_get_floats(c, map, path, "location", 3, LC_RANGE_ANY, o->location) ||
+        !lc_get_floats(c, map, path, "rotation_euler", 3, LC_RANGE_ANY, o->rotation_euler) ||
+        !lc_get_floats(c, map, path, "scale", 3, LC_RANGE_ANY, o->scale) ||
+        !parse_look_at(c, map, path, o->location, &o->has_look_at, o->look_at) ||
+        !lc_get_layers(c, map, path, "layers", &o->layers))
+        return false;
+    for (int i = 0; i < 3; i++) {
+        if (o->scale[i] == 0.0f) {
+            const lc_yaml_node *sc = lc_yaml_get(map, "scale");
+            char ps[LC_DIAG_PATH_MAX], pi[LC_DIAG_PATH_MAX];
+            lc_path_key(ps, path, "scale");
+            lc_path_index(pi, ps, (size_t)i);
+            return lc_fail(c, sc->items[i], pi, "expected a nonzero number; got 0");
+        }
+    }
+    if (o->type == LC_OBJECT_LAMP) {
+        lc_lamp_init(&o->lamp, c->compat);
+        const lc_yaml_node *lm = lc_yaml_get(map, "lamp");
+        lc_path_key(p, path, "lamp");
+        if (lm)
+            return lc_parse_lamp(c, lm, p, &o->lamp);
+        if (!lc_curve_update(&o->lamp.falloff_curve, c->compat))
+            return lc_fail(c, map, p, "expected a usable default falloff curve");
+        return true;
+    }
+    const lc_yaml_node *mat = lc_yaml_get(map, "material");
+    if (mat) {
+        const char *name = NULL;
+        lc_path_key(p, path, "material");
+        if (!lc_read_name(c, mat, p, &name))
+            return false;
+        for (int i = 0; i < s->material_count; i++)
+            if (!strcmp(s->material_names[i], name))
+                o->material = i;
+        if (o->material < 0) {
+            char got[320];
+            lc_describe(mat, got, sizeof got);
+            return lc_fail(c, mat, p, "expected the name of a material in `materials`; got %s%s",
+                           got, s->material_count ? "" : " (the scene has no materials)");
+        }
+    }
+    const lc_yaml_node *mesh;
+    lc_path_key(p, path, "mesh");
+    return lc_get_bool(c, map, path, "use_smooth", &o->use_smooth) &&
+           lc_require(c, map, path, "mesh", &mesh) && parse_mesh(c, mesh, p, folder, &o->mesh);
+}
+
+static bool parse_objects(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s,
+                          const char *folder)
+{
+    if (!seq)
+        return true;
+    if (seq->kind != LC_YAML_SEQUENCE) {
+        char got[320];
+        lc_describe(seq, got, sizeof got);
+        return lc_fail(c, seq, "objects", "expected a list of objects; got %s", got);
+    }
+    if (seq->count > 1000000)
+        return lc_fail(c, seq, "objects", "expected at most 1000000 objects; got %zu", seq->count);
+    s->objects = calloc(seq->count ? seq->count : 1, sizeof *s->objects);
+    if (!s->objects)
+        return lc_fail_nomem(c, seq, "objects");
+    for (size_t i = 0; i < seq->count; i++) {
+        char p[LC_DIAG_PATH_MAX];
+        lc_path_index(p, "objects", i);
+        bool ok = parse_object(c, seq->items[i], p, s, folder, &s->objects[i]);
+        s->object_count++; /* counted even on failure, so that destroy frees its parts */
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
+static bool parse_header(lc_load_ctx *c, const lc_yaml_node *root)
+{
+    char got[320];
+    if (!root || root->kind != LC_YAML_MAPPING) {
+        lc_describe(root, got, sizeof got);
+        return lc_fail(c, root, "", "expected a mapping with `format: lucerna/1`; got %s",
+                       root ? got : "an empty document");
+    }
+    const lc_yaml_node *fmt, *compat;
+    if (!lc_check_keys(c, root, "", top_keys) || !lc_require(c, root, "", "format", &fmt))
+        return false;
+    if (fmt->kind != LC_YAML_SCALAR || strcmp(fmt->text, "lucerna/1") != 0) {
+        lc_describe(fmt, got, sizeof got);
+        return lc_fail(c, fmt, "format", "expected \"lucerna/1\"; got %s", got);
+    }
+    c->compat = LC_COMPAT_249;
+    compat = lc_yaml_get(root, "compat");
+    if (compat && (compat->kind != LC_YAML_SCALAR || compat->length != strlen(compat->text) ||
+                   lc_compat_parse(compat->text, &c->compat) != LC_OK)) {
+        lc_describe(compat, got, sizeof got);
+        return lc_fail(c, compat, "compat", "expected \"2.49\" or \"2.79\"; got %s", got);
+    }
+    return true;
+}
+
+void lc_scene_destroy(lc_scene *s)
+{
+    if (!s)
+        return;
+    for (int i = 0; i < s->material_count; i++)
+        free(s->material_names[i]);
+    free(s->material_names);
+    free(s->materials);
+    for (int i = 0; i < s->object_count; i++) {
+        lc_object *o = &s->objects[i];
+        free(o->name);
+        free(o->mesh.positions);
+        free(o->mesh.face_starts);
+        free(o->mesh.face_indices);
+        free(o->mesh.file);
+    }
+    free(s->objects);
+    free(s->file);
+    free(s->folder);
+    free(s);
+}
+
+static char *folder_of(const char *name)
+{
+    const char *slash = strrchr(name, '/');
+    if (!slash)
+        return copy_string("");
+    size_t len = slash == name ? 1 : (size_t)(slash - name);
+    char *f = malloc(len + 1);
+    if (f) {
+        memcpy(f, name, len);
+        f[len] = '\0';
+    }
+    return f;
+}
+
+static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *name,
+                       lc_scene **out)
+{
+    if (!parse_header(c, root))
+        return c->status;
+    lc_scene *s = calloc(1, sizeof *s);
+    if (!s || !(s->file = copy_string(name)) || !(s->folder = folder_of(name))) {
+        lc_scene_destroy(s);
+        lc_fail_nomem(c, root, "");
+        return c->status;
+    }
+    s->compat = c->compat;
+    render_defaults(&s->render, s->compat);
+    world_defaults(&s->world, s->compat);
+    camera_defaults(&s->camera);
+    lc_material_init(&s->default_material, s->compat);
+    if (!parse_render(c, lc_yaml_get(root, "render"), &s->render) ||
+        !parse_world(c, lc_yaml_get(root, "world"), &s->world) ||
+        !parse_camera(c, lc_yaml_get(root, "camera"), &s->camera) ||
+        !parse_materials(c, lc_yaml_get(root, "materials"), s) ||
+        !parse_objects(c, lc_yaml_get(root, "objects"), s, s->folder)) {
+        lc_scene_destroy(s);
+        return c->status;
+    }
+    *out = s;
+    return LC_OK;
+}
+
+/* "--set:N" names, one per option, alive until validation ends. */
+typedef char set_name[24];
+
+static lc_status load(const char *data, size_t size, const char *name, const char *const *sets,
+                      int set_count, lc_scene **out, lc_diag *diag)
+{
+    lc_yaml_node *root = NULL;
+    lc_status st = lc_yaml_parse(data, size, name, &root, diag);
+    if (st != LC_OK)
+        return st;
+    set_name *names = NULL;
+    if (set_count > 0 && !(names = calloc((size_t)set_count, sizeof *names))) {
+        lc_yaml_free(root);
+        return lc_diag_set(diag, LC_ERROR_NOMEM, name, 0, 0, "", "out of memory");
+    }
+    for (int i = 0; i < set_count && st == LC_OK; i++) {
+        snprintf(names[i], sizeof names[i], "--set:%d", i + 1);
+        st = lc_apply_set(&root, sets[i] ? sets[i] : "", names[i], diag);
+    }
+    if (st == LC_OK) {
+        lc_load_ctx c = {diag, LC_COMPAT_249, LC_OK};
+        st = build(&c, root, name, out);
+    }
+    lc_yaml_free(root);
+    free(names);
+    return st;
+}
+
+lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_for_diags,
+                               const char *const *sets, int set_count, lc_scene **out,
+                               lc_diag *diag)
+{
+    *out = NULL;
+    const char *name = name_for_diags ? name_for_diags : "<string>";
+    return load(data, size, name, sets, set_count, out, diag);
+}
+
+lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
+                               const char *const *sets, int set_count, lc_scene **out,
+                               lc_diag *diag)
+{
+    return lc_scene_load_memory(text, text ? strlen(text) : 0, name_for_diags, sets, set_count,
+                                out, diag);
+}
+
+lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
+                        lc_scene **out, lc_diag *diag)
+{
+    *out = NULL;
+    errno = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return lc_diag_set(diag, LC_ERROR_IO, path, 0, 0, "", "cannot open the scene: %s",
+                           strerror(errno ? errno : ENOENT));
+    size_t cap = 1 << 16, size = 0;
+    char *data = malloc(cap);
+    lc_status st = LC_OK;
+    while (data) {
+        size_t got = fread(data + size, 1, cap - size, f);
+        size += got;
+        if (got == 0 || size < cap) {
+            if (ferror(f))
+                st = lc_diag_set(diag, LC_ERROR_IO, path, 0, 0, "", "cannot read the scene: %s",
+                                 strerror(errno ? errno : EIO));
+            if (feof(f) || ferror(f))
+                break;
+            continue;
+        }
+        if (cap >= LC_SCENE_FILE_MAX) {
+            st = lc_diag_set(diag, LC_ERROR_INVALID, path, 0, 0, "",
+                             "expected a scene file of at most 1 GiB; got more");
+            break;
+        }
+        char *bigger = realloc(data, cap * 2);
+        if (!bigger) {
+            free(data);
+            data = NULL;
+            break;
+        }
+        data = bigger;
+        cap *= 2;
+    }
+    fclose(f);
+    if (!data)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, "", "out of memory");
+    if (st == LC_OK)
+        st = load(data, size, path, sets, set_count, out, diag);
+    free(data);
+    return st;
+}
+
+lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const *sets,
+                             int set_count, lc_diag *diag)
+{
+    lc_yaml_node *root = NULL;
+    set_name *names = NULL;
+    lc_status st = LC_OK;
+    if (set_count > 0 && !(names = calloc((size_t)set_count, sizeof *names)))
+        return lc_diag_set(diag, LC_ERROR_NOMEM, "", 0, 0, "", "out of memory");
+    for (int i = 0; i < set_count && st == LC_OK; i++) {
+        snprintf(names[i], sizeof names[i], "--set:%d", i + 1);
+        st = lc_apply_set(&root, sets[i] ? sets[i] : "", names[i], diag);
+    }
+    if (st == LC_OK && root) {
+        lc_load_ctx c = {diag, compat, LC_OK};
+        st = lc_parse_lamp(&c, root, "", lamp) ? LC_OK : c.status;
+    } else if (st == LC_OK && !lc_curve_update(&lamp->falloff_curve, compat)) {
+        st = lc_diag_set(diag, LC_ERROR_INVALID, "", 0, 0, "falloff_curve",
+                         "expected a usable curve; got one that cannot be built");
+    }
+    lc_yaml_free(root);
+    free(names);
+    return st;
+}
+
+lc_compat lc_scene_compat(const lc_scene *scene)
+{
+    return scene->compat;
+}
+
+void lc_scene_output_size(const lc_scene *scene, int *width, int *height)
+{
+    *width = scene->render.width;
+    *height = scene->render.height;
+}
+
+int lc_scene_threads(const lc_scene *scene)
+{
+    return scene->render.threads;
+}
+
+int lc_scene_object_count(const lc_scene *scene)
+{
+    return scene->object_count;
+}
+
+const char *lc_scene_object_name(const lc_scene *scene, int index)
+{
+    return index >= 0 && index < scene->object_count ? scene->objects[index].name : NULL;
+}
+
+const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name)
+{
+    if (!scene || !name)
+        return NULL;
+    for (int i = 0; i < scene->object_count; i++)
+        if (scene->objects[i].type == LC_OBJECT_LAMP && !strcmp(scene->objects[i].name, name))
+            return &scene->objects[i].lamp;
+    return NULL;
+}

@@ -1,0 +1,294 @@
+#include "scene/tree.h"
+
+#include <libfyaml.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/diag.h"
+
+lc_yaml_node *lc_yaml_new(lc_yaml_kind kind, const char *file, int line, int column)
+{
+    lc_yaml_node *n = calloc(1, sizeof *n);
+    if (!n)
+        return NULL;
+    n->kind = kind;
+    n->file = file;
+    n->line = line;
+    n->column = column;
+    return n;
+}
+
+static lc_yaml_node *new_scalar_n(const char *text, size_t length, const char *file, int line,
+                                  int column)
+{
+    lc_yaml_node *n = lc_yaml_new(LC_YAML_SCALAR, file, line, column);
+    if (!n)
+        return NULL;
+    n->text = malloc(length + 1);
+    if (!n->text) {
+        free(n);
+        return NULL;
+    }
+    if (length)
+        memcpy(n->text, text, length);
+    n->text[length] = '\0';
+    n->length = length;
+    n->plain = true;
+    return n;
+}
+
+lc_yaml_node *lc_yaml_new_scalar(const char *text, const char *file, int line, int column)
+{
+    return new_scalar_n(text, strlen(text), file, line, column);
+}
+
+void lc_yaml_free(lc_yaml_node *node)
+{
+    if (!node)
+        return;
+    /* Depth is bounded by LC_YAML_MAX_DEPTH plus the few levels --set may add. */
+    size_t n = node->kind == LC_YAML_MAPPING ? 2 * node->count : node->count;
+    for (size_t i = 0; i < n; i++)
+        lc_yaml_free(node->items[i]);
+    free(node->items);
+    free(node->text);
+    free(node);
+}
+
+static bool reserve(lc_yaml_node *node, size_t need)
+{
+    if (need <= node->capacity)
+        return true;
+    size_t cap = node->capacity ? node->capacity : 4;
+    while (cap < need) {
+        if (cap > ((size_t)-1) / 2 / sizeof *node->items)
+            return false;
+        cap *= 2;
+    }
+    lc_yaml_node **items = realloc(node->items, cap * sizeof *items);
+    if (!items)
+        return false;
+    node->items = items;
+    node->capacity = cap;
+    return true;
+}
+
+bool lc_yaml_append(lc_yaml_node *seq, lc_yaml_node *item)
+{
+    if (!reserve(seq, seq->count + 1))
+        return false;
+    seq->items[seq->count++] = item;
+    return true;
+}
+
+bool lc_yaml_map_append(lc_yaml_node *map, lc_yaml_node *key, lc_yaml_node *value)
+{
+    if (!reserve(map, 2 * map->count + 2))
+        return false;
+    map->items[2 * map->count] = key;
+    map->items[2 * map->count + 1] = value;
+    map->count++;
+    return true;
+}
+
+lc_yaml_node *lc_yaml_get(const lc_yaml_node *map, const char *key)
+{
+    if (!map || map->kind != LC_YAML_MAPPING)
+        return NULL;
+    size_t len = strlen(key);
+    for (size_t i = 0; i < map->count; i++) {
+        const lc_yaml_node *k = map->items[2 * i];
+        if (k->kind == LC_YAML_SCALAR && k->length == len && !memcmp(k->text, key, len))
+            return map->items[2 * i + 1];
+    }
+    return NULL;
+}
+
+bool lc_yaml_is_null(const lc_yaml_node *node)
+{
+    if (!node || node->kind != LC_YAML_SCALAR || !node->plain)
+        return false;
+    const char *t = node->text;
+    return !t[0] || !strcmp(t, "~") || !strcmp(t, "null") || !strcmp(t, "Null") ||
+           !strcmp(t, "NULL");
+}
+
+typedef struct frame {
+    lc_yaml_node *node;
+    lc_yaml_node *pending_key; /* a mapping's key waiting for its value */
+} frame;
+
+static void quiet_output(struct fy_diag *diag, void *user, const char *buf, size_t len)
+{
+    (void)diag, (void)user, (void)buf, (void)len;
+}
+
+/* Positions from libfyaml events are 0-based; a missing mark (an empty value) takes the
+ * position of its parent. */
+static void event_position(struct fy_event *e, const frame *top, int *line, int *column)
+{
+    const struct fy_mark *m = fy_event_start_mark(e);
+    if (m && m->line >= 0) {
+        *line = m->line + 1;
+        *column = m->column + 1;
+    } else if (top && top->pending_key) {
+        *line = top->pending_key->line;
+        *column = top->pending_key->column;
+    } else if (top) {
+        *line = top->node->line;
+        *column = top->node->column;
+    } else {
+        *line = *column = 1;
+    }
+}
+
+static bool is_str_tag(struct fy_token *tag)
+{
+    if (!tag)
+        return false;
+    size_t len = 0;
+    const char *t = fy_token_get_text(tag, &len);
+    return t && ((len == 5 && !memcmp(t, "!!str", 5)) ||
+                 (len == 21 && !memcmp(t, "tag:yaml.org,2002:str", 21)));
+}
+
+lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml_node **out,
+                        lc_diag *diag)
+{
+    *out = NULL;
+    struct fy_diag_cfg dcfg;
+    fy_diag_cfg_default(&dcfg);
+    dcfg.fp = NULL;
+    dcfg.output_fn = quiet_output;
+    dcfg.colorize = false;
+    struct fy_diag *fdiag = fy_diag_create(&dcfg);
+    if (!fdiag)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
+    fy_diag_set_collect_errors(fdiag, true);
+    struct fy_parse_cfg cfg = {0};
+    cfg.flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 | FYPCF_JSON_NONE;
+    cfg.diag = fdiag;
+    struct fy_parser *parser = fy_parser_create(&cfg);
+    if (!parser || fy_parser_set_string(parser, data, size) != 0) {
+        if (parser)
+            fy_parser_destroy(parser);
+        fy_diag_unref(fdiag);
+        return lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
+    }
+
+    frame stack[LC_YAML_MAX_DEPTH];
+    int depth = 0, documents = 0;
+    lc_yaml_node *root = NULL;
+    lc_status status = LC_OK;
+    struct fy_event *e;
+    while (status == LC_OK && (e = fy_parser_parse(parser))) {
+        frame *top = depth ? &stack[depth - 1] : NULL;
+        int line, column;
+        event_position(e, top, &line, &column);
+        lc_yaml_node *node = NULL;
+        const enum fy_event_type type = e->type;
+        switch (type) {
+        case FYET_DOCUMENT_START:
+            if (++documents > 1)
+                status = lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                                     "expected a single YAML document; got a second one");
+            break;
+        case FYET_ALIAS:
+            status = lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                                 "expected a value; got an alias (aliases are not supported)");
+            break;
+        case FYET_SCALAR: {
+            size_t len = 0;
+            const char *text = e->scalar.value ? fy_token_get_text(e->scalar.value, &len) : "";
+            node = new_scalar_n(text ? text : "", text ? len : 0, file, line, column);
+            if (node)
+                node->plain = e->scalar.value &&
+                              fy_scalar_token_get_style(e->scalar.value) == FYSS_PLAIN &&
+                              !is_str_tag(e->scalar.tag);
+            if (node && !e->scalar.value)
+                node->plain = true; /* an empty value is a null */
+            break;
+        }
+        case FYET_SEQUENCE_START:
+        case FYET_MAPPING_START:
+            if (depth >= LC_YAML_MAX_DEPTH) {
+                status = lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                                     "expected at most %d levels of nesting; got more",
+                                     LC_YAML_MAX_DEPTH);
+                break;
+            }
+            node = lc_yaml_new(e->type == FYET_MAPPING_START ? LC_YAML_MAPPING : LC_YAML_SEQUENCE,
+                               file, line, column);
+            break;
+        case FYET_SEQUENCE_END:
+        case FYET_MAPPING_END:
+            if (depth > 0)
+                depth--;
+            break;
+        default:
+            break;
+        }
+        fy_parser_event_free(parser, e);
+        if (status != LC_OK)
+            break;
+        bool is_node = type == FYET_SCALAR || type == FYET_SEQUENCE_START ||
+                       type == FYET_MAPPING_START;
+        if (!is_node)
+            continue;
+        if (!node) {
+            status = lc_diag_set(diag, LC_ERROR_NOMEM, file, line, column, "", "out of memory");
+            break;
+        }
+        /* Attach at once, so that everything built is owned by `root` (or a pending key)
+         * whatever happens next. */
+        bool ok = true;
+        if (!top) {
+            if (root) { /* cannot happen with one document; be safe */
+                lc_yaml_free(node);
+                node = NULL;
+            } else {
+                root = node;
+            }
+        } else if (top->node->kind == LC_YAML_SEQUENCE) {
+            ok = lc_yaml_append(top->node, node);
+        } else if (!top->pending_key) {
+            top->pending_key = node;
+        } else {
+            ok = lc_yaml_map_append(top->node, top->pending_key, node);
+            if (ok)
+                top->pending_key = NULL;
+        }
+        if (!ok) {
+            lc_yaml_free(node);
+            status = lc_diag_set(diag, LC_ERROR_NOMEM, file, line, column, "", "out of memory");
+            break;
+        }
+        if (node && node->kind != LC_YAML_SCALAR)
+            stack[depth++] = (frame){node, NULL};
+    }
+    if (status == LC_OK && fy_parser_get_stream_error(parser)) {
+        void *it = NULL;
+        struct fy_diag_error *err, *first = NULL;
+        while ((err = fy_diag_errors_iterate(fdiag, &it)))
+            if (!first && err->type >= FYET_ERROR)
+                first = err;
+        if (first)
+            status = lc_diag_set(diag, LC_ERROR_INVALID, file, first->line > 0 ? first->line : 1,
+                                 first->column > 0 ? first->column : 1, "",
+                                 "expected valid YAML; got a syntax error: %s",
+                                 first->msg ? first->msg : "unknown");
+        else
+            status = lc_diag_set(diag, LC_ERROR_INVALID, file, 1, 1, "",
+                                 "expected valid YAML; got a syntax error");
+    }
+    for (int i = 0; i < depth; i++)
+        lc_yaml_free(stack[i].pending_key);
+    fy_parser_destroy(parser);
+    fy_diag_unref(fdiag);
+    if (status != LC_OK) {
+        lc_yaml_free(root);
+        return status;
+    }
+    *out = root;
+    return LC_OK;
+}

@@ -1,0 +1,1 @@
+lc_test(loader loader/test_loader.c loader lc_scene)
