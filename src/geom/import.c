@@ -1,0 +1,273 @@
+#include "geom/import.h"
+
+#include <assimp/cimport.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/diag.h"
+
+/* Row-major 3×4 affine transform, the layout of aiMatrix4x4 (a1..a4 is the first row). */
+typedef struct affine { double m[3][4]; } affine;
+
+static affine affine_from_ai(const struct aiMatrix4x4 *a)
+{
+    affine r = {{{a->a1, a->a2, a->a3, a->a4},
+                 {a->b1, a->b2, a->b3, a->b4},
+                 {a->c1, a->c2, a->c3, a->c4}}};
+    return r;
+}
+
+static affine affine_mul(const affine *p, const affine *q)
+{
+    affine r;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = j == 3 ? p->m[i][3] : 0.0;
+            for (int k = 0; k < 3; k++)
+                s += p->m[i][k] * q->m[k][j];
+            r.m[i][j] = s;
+        }
+    return r;
+}
+
+static bool ends_with(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), k = strlen(suffix);
+    if (k > n)
+        return false;
+    for (size_t i = 0; i < k; i++) {
+        char c = s[n - k + i];
+        if (c >= 'A' && c <= 'Z')
+            c = (char)(c - 'A' + 'a');
+        if (c != suffix[i])
+            return false;
+    }
+    return true;
+}
+
+/* Blender's importers convert Y-up files with axis_conversion(forward −Z, up Y):
+ * (x, y, z) → (x, −z, y). */
+static const affine y_up_to_z_up = {{{1, 0, 0, 0}, {0, 0, -1, 0}, {0, 1, 0, 0}}};
+static const affine identity_affine = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+
+static affine axis_conversion(const char *path, const struct aiScene *scene)
+{
+    if (ends_with(path, ".obj") || ends_with(path, ".gltf") || ends_with(path, ".glb"))
+        return y_up_to_z_up;
+    if (ends_with(path, ".fbx") && scene->mMetaData) {
+        int32_t up = 1, sign = 1;
+        for (unsigned i = 0; i < scene->mMetaData->mNumProperties; i++) {
+            const struct aiMetadataEntry *e = &scene->mMetaData->mValues[i];
+            const char *key = scene->mMetaData->mKeys[i].data;
+            if (e->mType == AI_INT32 && e->mData) {
+                if (strcmp(key, "UpAxis") == 0)
+                    up = *(const int32_t *)e->mData;
+                else if (strcmp(key, "UpAxisSign") == 0)
+                    sign = *(const int32_t *)e->mData;
+            }
+        }
+        if (up == 1 && sign > 0)
+            return y_up_to_z_up;
+    }
+    return identity_affine;
+}
+
+typedef struct builder {
+    lc_mesh mesh;
+    size_t vcap, fcap;
+    uint32_t *remap;  /* per aiMesh vertex: welded output index */
+    uint32_t *table;  /* open-addressing hash over output vertices of the current instance */
+    size_t table_cap;
+} builder;
+
+static bool grow(void **p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap)
+        return true;
+    size_t c = *cap ? *cap : 256;
+    while (c < need)
+        c *= 2;
+    void *q = realloc(*p, c * elem);
+    if (!q)
+        return false;
+    *p = q;
+    *cap = c;
+    return true;
+}
+
+static uint64_t hash_pos(const float *p)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (int k = 0; k < 3; k++) {
+        float v = p[k] == 0.0f ? 0.0f : p[k]; /* −0 and +0 weld */
+        uint32_t bits;
+        memcpy(&bits, &v, sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+        h ^= h >> 29;
+    }
+    return h;
+}
+
+static lc_status add_instance(builder *b, const struct aiMesh *am, const affine *t,
+                              lc_diag *diag)
+{
+    if (am->mNumVertices == 0 || am->mNumFaces == 0 || !am->mVertices)
+        return LC_OK;
+    uint32_t base = b->mesh.vertex_count;
+    if ((uint64_t)base + am->mNumVertices > UINT32_MAX / 3)
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL, "mesh file too large");
+    if (!grow((void **)&b->mesh.positions, &b->vcap,
+              ((size_t)base + am->mNumVertices) * 3, sizeof(float)))
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    free(b->remap);
+    free(b->table);
+    b->table_cap = 1;
+    while (b->table_cap < 2 * (size_t)am->mNumVertices)
+        b->table_cap *= 2;
+    b->remap = malloc(sizeof(uint32_t) * am->mNumVertices);
+    b->table = malloc(sizeof(uint32_t) * b->table_cap);
+    if (!b->remap || !b->table)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    memset(b->table, 0xff, sizeof(uint32_t) * b->table_cap);
+    for (unsigned i = 0; i < am->mNumVertices; i++) {
+        const struct aiVector3D *v = &am->mVertices[i];
+        if (!isfinite(v->x) || !isfinite(v->y) || !isfinite(v->z))
+            return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                               "mesh \"%s\" vertex %u has a non-finite coordinate",
+                               am->mName.data, i);
+        float p[3];
+        for (int r = 0; r < 3; r++) {
+            double w = t->m[r][0] * v->x + t->m[r][1] * v->y + t->m[r][2] * v->z + t->m[r][3];
+            p[r] = (float)w;
+            if (!isfinite(p[r]))
+                return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                                   "mesh \"%s\" vertex %u is not finite after its node "
+                                   "transform", am->mName.data, i);
+        }
+        size_t mask = b->table_cap - 1, h = (size_t)hash_pos(p) & mask;
+        for (;;) {
+            uint32_t o = b->table[h];
+            if (o == UINT32_MAX) {
+                uint32_t idx = b->mesh.vertex_count++;
+                memcpy(b->mesh.positions + 3 * (size_t)idx, p, sizeof p);
+                b->table[h] = idx;
+                b->remap[i] = idx;
+                break;
+            }
+            const float *q = b->mesh.positions + 3 * (size_t)o;
+            if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2]) {
+                b->remap[i] = o;
+                break;
+            }
+            h = (h + 1) & mask;
+        }
+    }
+    for (unsigned f = 0; f < am->mNumFaces; f++) {
+        const struct aiFace *face = &am->mFaces[f];
+        unsigned n = face->mNumIndices;
+        if (n < 3)
+            continue; /* points and lines */
+        for (unsigned c = 0; c < n; c++)
+            if (face->mIndices[c] >= am->mNumVertices)
+                return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                                   "mesh \"%s\" face %u has a vertex index out of range",
+                                   am->mName.data, f);
+        size_t add = n <= 4 ? 1 : n - 2;
+        if ((uint64_t)b->mesh.face_count + add > UINT32_MAX / 4)
+            return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                               "mesh file too large");
+        if (!grow((void **)&b->mesh.faces, &b->fcap, ((size_t)b->mesh.face_count + add) * 4,
+                  sizeof(uint32_t)))
+            return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        const unsigned *ix = face->mIndices;
+        uint32_t *dst = b->mesh.faces + 4 * (size_t)b->mesh.face_count;
+        if (n <= 4) {
+            dst[0] = b->remap[ix[0]];
+            dst[1] = b->remap[ix[1]];
+            dst[2] = b->remap[ix[2]];
+            dst[3] = b->remap[ix[n == 4 ? 3 : 2]];
+        } else {
+            for (unsigned k = 1; k + 1 < n; k++, dst += 4) {
+                dst[0] = b->remap[ix[0]];
+                dst[1] = b->remap[ix[k]];
+                dst[2] = dst[3] = b->remap[ix[k + 1]];
+            }
+        }
+        b->mesh.face_count += (uint32_t)add;
+    }
+    return LC_OK;
+}
+
+static lc_status walk(builder *b, const struct aiScene *scene, const struct aiNode *node,
+                      const affine *parent, int depth, lc_diag *diag)
+{
+    if (depth > 1000)
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                           "mesh file node hierarchy is too deep");
+    affine local = affine_from_ai(&node->mTransformation);
+    affine t = affine_mul(parent, &local);
+    for (unsigned i = 0; i < node->mNumMeshes; i++) {
+        unsigned mi = node->mMeshes[i];
+        if (mi >= scene->mNumMeshes)
+            continue;
+        lc_status st = add_instance(b, scene->mMeshes[mi], &t, diag);
+        if (st != LC_OK)
+            return st;
+    }
+    for (unsigned i = 0; i < node->mNumChildren; i++) {
+        lc_status st = walk(b, scene, node->mChildren[i], &t, depth + 1, diag);
+        if (st != LC_OK)
+            return st;
+    }
+    return LC_OK;
+}
+
+lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
+{
+    memset(out, 0, sizeof *out);
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
+                           "cannot open mesh file \"%s\": %s", path, strerror(errno));
+    fclose(fp);
+    /* No aiProcess_Triangulate: it would split quads, which BI keeps. */
+    const struct aiScene *scene = aiImportFile(path, 0);
+    if (!scene) {
+        const char *why = aiGetErrorString();
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                           "cannot import mesh file \"%s\": %s", path,
+                           why && why[0] ? why : "unknown format or corrupt file");
+    }
+    builder b;
+    memset(&b, 0, sizeof b);
+    lc_status st = LC_OK;
+    affine axes = axis_conversion(path, scene);
+    if (scene->mRootNode)
+        st = walk(&b, scene, scene->mRootNode, &axes, 0, diag);
+    else
+        for (unsigned i = 0; i < scene->mNumMeshes && st == LC_OK; i++)
+            st = add_instance(&b, scene->mMeshes[i], &axes, diag);
+    aiReleaseImport(scene);
+    free(b.remap);
+    free(b.table);
+    if (st != LC_OK) {
+        lc_mesh_free(&b.mesh);
+        return st;
+    }
+    /* Keep the arrays non-NULL, as lc_mesh_alloc does, so an empty mesh looks like any. */
+    if (!b.mesh.positions)
+        b.mesh.positions = calloc(1, sizeof(float));
+    if (!b.mesh.faces)
+        b.mesh.faces = calloc(1, sizeof(uint32_t));
+    if (!b.mesh.positions || !b.mesh.faces) {
+        lc_mesh_free(&b.mesh);
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    }
+    *out = b.mesh;
+    return LC_OK;
+}
