@@ -97,12 +97,16 @@ void lc_qmc_halton_init(lc_qmc_halton_state *state, lc_qmc_point start)
 
 lc_qmc_point lc_qmc_halton_next(lc_qmc_halton_state *state)
 {
-    /* halton_sample: step first, then store (float)ht_nums[i] into the double table. */
+    /* halton_sample: step first, then store (float)ht_nums[i] into the double table. The
+     * float temporaries are volatile because GCC 12.2's SLP vectorizer at -O2 pairs the two
+     * double→float→double round trips and then drops the rounding (wrong code, seen in the
+     * tree dumps: the widened vector is computed but the unrounded one is returned). */
     state->x[0] = lc_qmc_keller_step(state->x[0], 0.5);
     state->x[1] = lc_qmc_keller_step(state->x[1], 1.0 / 3.0);
+    volatile float u = (float)state->x[0], v = (float)state->x[1];
     lc_qmc_point p;
-    p.u = (double)(float)state->x[0];
-    p.v = (double)(float)state->x[1];
+    p.u = (double)u;
+    p.v = (double)v;
     return p;
 }
 
