@@ -128,6 +128,33 @@ static void test_ply_stl(void)
     CHECK(m.positions == NULL);
 }
 
+/* glTF: node transforms apply (a parent scale 2 and a child translation), and Y-up maps to
+ * Blender's Z-up: (x, y, z) → (x, −z, y). */
+static void test_gltf(void)
+{
+    lc_mesh m;
+    lc_diag d;
+    const char *p = write_text(
+        "tri.gltf",
+        "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+        "\"nodes\":[{\"scale\":[2,2,2],\"children\":[1]},"
+        "{\"translation\":[10,0,3],\"mesh\":0}],"
+        "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
+        "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,"
+        "\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}],"
+        "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
+        "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64,"
+        "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"}]}");
+    CHECK(import(p, &m, &d) == LC_OK);
+    CHECK(m.vertex_count == 3);
+    CHECK(m.face_count == 1);
+    /* glTF points 2·((0,0,0), (1,0,0), (0,1,0)) + 2·(10, 0, 3) */
+    CHECK(has_vertex(&m, 20, -6, 0));
+    CHECK(has_vertex(&m, 22, -6, 0));
+    CHECK(has_vertex(&m, 20, -6, 2));
+    lc_mesh_free(&m);
+}
+
 static void test_errors_and_empty(void)
 {
     lc_mesh m;
@@ -160,9 +187,10 @@ int main(void)
     }
     test_obj();
     test_ply_stl();
+    test_gltf();
     test_errors_and_empty();
     const char *names[] = {"quad.obj", "two.obj", "strip.obj", "mix.ply", "two.stl",
-                           "nan.stl", "junk.xyz", "points.obj"};
+                           "nan.stl", "junk.xyz", "points.obj", "tri.gltf"};
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         char path[512];
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
