@@ -570,6 +570,18 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
         return false;
     o->type = (lc_object_type)type;
     /* Keys of the other type are reported as unknown for this one. */
+    const char *const *own = o->type == LC_OBJECT_MESH ? mesh_object_keys : lamp_object_keys;
+    for (size_t i = 0; i < map->count; i++) {
+        const lc_yaml_node *k = map->items[2 * i];
+        bool found = false;
+        for (int j = 0; own[j]; j++)
+            found = found || !strcmp(own[j], k->text);
+        if (!found) {
+            lc_path_key(p, path, k->text);
+            return lc_fail(c, k, p, "unknown key `%s` for a %s object (it belongs to %s objects)",
+                           k->text, object_type_names[type], object_type_names[1 - type]);
+        }
+    }
     if (!lc_check_keys(c, map, path, o->type == LC_OBJECT_MESH ? mesh_object_keys : lamp_object_keys))
         return false;
     o->scale[0] = o->scale[1] = o->scale[2] = 1.0f;
@@ -757,7 +769,7 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
         st = lc_apply_set(&root, sets[i] ? sets[i] : "", names[i], diag);
     }
     if (st == LC_OK) {
-        lc_load_ctx c = {diag, LC_COMPAT_249, LC_OK};
+        lc_load_ctx c = {diag, name, LC_COMPAT_249, LC_OK};
         st = build(&c, root, name, out);
     }
     lc_yaml_free(root);
@@ -841,7 +853,7 @@ lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const 
         st = lc_apply_set(&root, sets[i] ? sets[i] : "", names[i], diag);
     }
     if (st == LC_OK && root) {
-        lc_load_ctx c = {diag, compat, LC_OK};
+        lc_load_ctx c = {diag, "--set:1", compat, LC_OK};
         st = lc_parse_lamp(&c, root, "", lamp) ? LC_OK : c.status;
     } else if (st == LC_OK && !lc_curve_update(&lamp->falloff_curve, compat)) {
         st = lc_diag_set(diag, LC_ERROR_INVALID, "", 0, 0, "falloff_curve",

@@ -194,6 +194,8 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
                                      "expected a single YAML document; got a second one");
             break;
         case FYET_ALIAS:
+            if (column > 1)
+                column--; /* marked after the `*` */
             status = lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
                                  "expected a value; got an alias (aliases are not supported)");
             break;
@@ -207,6 +209,12 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
                               !is_str_tag(e->scalar.tag);
             if (node && !e->scalar.value)
                 node->plain = true; /* an empty value is a null */
+            /* libfyaml marks a quoted scalar after its opening quote: cite the quote. */
+            if (node && e->scalar.value && node->column > 1) {
+                enum fy_scalar_style style = fy_scalar_token_get_style(e->scalar.value);
+                if (style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED)
+                    node->column--;
+            }
             break;
         }
         case FYET_SEQUENCE_START:

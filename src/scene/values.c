@@ -37,15 +37,15 @@ bool lc_fail(lc_load_ctx *c, const lc_yaml_node *at, const char *path, const cha
     va_end(ap);
     if (c->status == LC_OK)
         c->status = LC_ERROR_INVALID;
-    lc_diag_set(c->diag, LC_ERROR_INVALID, at ? at->file : "", at ? at->line : 0,
-                at ? at->column : 0, path, "%s", message);
+    lc_diag_set(c->diag, LC_ERROR_INVALID, at ? at->file : c->file, at ? at->line : 1,
+                at ? at->column : 1, path, "%s", message);
     return false;
 }
 
 bool lc_fail_nomem(lc_load_ctx *c, const lc_yaml_node *at, const char *path)
 {
     c->status = LC_ERROR_NOMEM;
-    lc_diag_set(c->diag, LC_ERROR_NOMEM, at ? at->file : "", at ? at->line : 0,
+    lc_diag_set(c->diag, LC_ERROR_NOMEM, at ? at->file : c->file, at ? at->line : 0,
                 at ? at->column : 0, path, "out of memory");
     return false;
 }
@@ -399,8 +399,8 @@ bool lc_check_keys(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
             char text[160];
             sanitize(k->text, k->length, text, sizeof text);
             size_t len = strlen(k->text);
-            /* A suggestion within a third of the key's length (at least 2 edits). */
-            size_t limit = len / 3 > 2 ? len / 3 : 2;
+            /* A suggestion within a third of the key's length: 1 edit up to 5 letters. */
+            size_t limit = len <= 5 ? 1 : len / 3 > 2 ? len / 3 : 2;
             if (best && best_d <= limit && best_d < len)
                 return lc_fail(c, k, p, "unknown key `%s`; did you mean `%s`?", text, best);
             char list[1024];

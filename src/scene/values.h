@@ -12,6 +12,7 @@
 
 typedef struct lc_load_ctx {
     lc_diag *diag;
+    const char *file; /* cited (at 1:1) by errors that have no node, e.g. an empty scene */
     lc_compat compat;
     lc_status status; /* LC_OK until the first error */
 } lc_load_ctx;
