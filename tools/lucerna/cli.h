@@ -2,4 +2,6 @@
 #define LC_CLI_H
 /* Each command takes argv with argv[0] = the command's name; returns the exit status. */
 int lc_cli_falloff(int argc, char **argv);
+int lc_cli_render(int argc, char **argv);
+int lc_cli_info(int argc, char **argv);
 #endif

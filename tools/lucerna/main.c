@@ -8,7 +8,9 @@ static const char usage[] =
     "usage: lucerna COMMAND [ARGS]\n"
     "\n"
     "commands:\n"
-    "  falloff   print a lamp's distance falloff (scene-format.md section 8)\n"
+    "  render    render a scene to PNG, EXR or PFM\n"
+    "  info      summarise a scene: objects, triangles, lamps, warnings\n"
+    "  falloff   print a lamp's distance falloff\n"
     "\n"
     "  lucerna --version       print the version\n"
     "  lucerna --help          this text\n"
@@ -29,8 +31,12 @@ int main(int argc, char **argv)
         fputs(usage, stdout);
         return 0;
     }
+    if (!strcmp(cmd, "render"))
+        return lc_cli_render(argc - 1, argv + 1);
+    if (!strcmp(cmd, "info"))
+        return lc_cli_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "falloff"))
         return lc_cli_falloff(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected falloff\n%s", cmd, usage);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info or falloff\n%s", cmd, usage);
     return 2;
 }

@@ -1,0 +1,91 @@
+/* Lucerna — rendering a loaded scene to a float image, and writing it.
+ *
+ * lc_render traces the scene with all cores through a tile queue. The image is a pure
+ * function of the scene: any thread count, any --region gives the same bits for the same
+ * pixels. The library never prints; progress comes through a callback. */
+#ifndef LUCERNA_RENDER_H
+#define LUCERNA_RENDER_H
+
+#include <signal.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "lucerna/scene.h"
+#include "lucerna/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A float RGBA image, row 0 at the top (the same struct as the writers use). */
+typedef struct lc_image lc_image;
+
+/* Called after each finished tile with the count of finished and total tiles. Calls are
+ * serialised (never two at once) but may come from any render thread. */
+typedef void (*lc_render_progress_fn)(void *ctx, int tiles_done, int tiles_total);
+
+typedef struct lc_render_options {
+    int threads;                     /* > 0: that many; 0: render.threads, or all cores */
+    bool use_region;                 /* render only region = [x0, x1) × [y0, y1) */
+    int region[4];                   /* x0, y0, x1, y1 in output pixels, (0, 0) top-left */
+    lc_render_progress_fn progress;  /* may be NULL */
+    void *progress_ctx;
+    const volatile sig_atomic_t *cancel; /* may be NULL; nonzero stops the render soon after */
+} lc_render_options;
+
+/* Work counts (scene-format.md §8 --stats). Rays of the one-pixel apron that tiles share
+ * are traced more than once but counted once. */
+typedef struct lc_render_stats {
+    uint64_t camera_rays;            /* primary rays */
+    uint64_t shading_points;         /* shaded samples */
+    uint64_t shadow_rays;            /* occlusion queries that entered a shadow estimate */
+    uint64_t adaptive_early_exits;   /* estimator calls stopped by the adaptive rule */
+    int lamp_count;                  /* lamps on visible layers, in scene order */
+    const char **lamp_names;         /* owned by the stats; names point into the scene */
+    uint64_t *lamp_shadow_rays;
+    int threads;                     /* threads used */
+    double seconds_build;            /* meshes, import and the ray accelerator */
+    double seconds_render;
+    uint64_t triangles;              /* BI triangles (a quad counts 2) */
+} lc_render_stats;
+
+/* Zeroes stats. */
+void lc_render_stats_init(lc_render_stats *stats);
+/* Frees what lc_render put in stats (NULL-safe), leaving it zeroed. */
+void lc_render_stats_free(lc_render_stats *stats);
+
+/* Sets options to the defaults: all cores, the whole frame, no progress, no cancel. */
+void lc_render_options_init(lc_render_options *options);
+
+/* Renders `scene` into a new image (the frame, or the region) in *out. stats may be NULL.
+ * Errors: LC_ERROR_INVALID for a bad region or mesh data (diag names the scene file, line and
+ * column of the object's mesh), LC_ERROR_IO for a mesh file that cannot be imported,
+ * LC_ERROR_NOMEM, LC_ERROR_INTERNAL (the ray library failed), LC_ERROR_INTERRUPTED when
+ * *options->cancel became nonzero. *out is NULL on any error.
+ * Thread safety: concurrent renders of the same scene are safe. */
+lc_status lc_render(const lc_scene *scene, const lc_render_options *options, lc_image **out,
+                    lc_render_stats *stats, lc_diag *diag);
+
+/* Writes an image rendered from `scene` to `path`; the extension picks the format (.png with
+ * depth 8 or 16, .exr, .pfm), the scene's colour management and dither apply to PNG. (origin_x,
+ * origin_y) is the image's top-left pixel in the full frame (the region's x0, y0), so a
+ * region is dithered like the same pixels of a full frame. Written to a temporary file and
+ * renamed: a failed write leaves no file and an existing one untouched. */
+lc_status lc_render_write(const lc_scene *scene, const lc_image *image, const char *path,
+                          int depth, int origin_x, int origin_y, lc_diag *diag);
+
+/* The BI triangles (a quad counts 2) of every object in scene order (0 for lamps), built as
+ * the renderer builds them (mesh files imported); counts has lc_scene_object_count entries.
+ * Errors as lc_render's for mesh data. */
+lc_status lc_render_triangle_counts(const lc_scene *scene, uint64_t *counts, lc_diag *diag);
+
+/* Image access. */
+int lc_render_image_width(const lc_image *image);
+int lc_render_image_height(const lc_image *image);
+const float *lc_render_image_pixels(const lc_image *image); /* 4 floats a pixel, RGBA */
+void lc_render_image_destroy(lc_image *image);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,48 @@
+/* The render-ready form of a scene: world-space meshes in one ray accelerator, the BI camera,
+ * the lamps prepared for shading, the OSA pattern and filter table. Built once per render,
+ * then read-only (shared by all render threads). */
+#ifndef LC_RENDER_PREPARE_H
+#define LC_RENDER_PREPARE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "accel/accel.h"
+#include "geom/mesh.h"
+#include "render/camera.h"
+#include "render/filter.h"
+#include "scene/scene.h"
+#include "shade/shade.h"
+
+typedef struct lc_render_mesh {
+    const lc_object *object;
+    const lc_material *material;
+    lc_mesh mesh;                   /* world space, finalized */
+} lc_render_mesh;
+
+typedef struct lc_render_state {
+    const lc_scene *scene;
+    int width, height;              /* the full frame */
+    lc_camera camera;
+    bool use_osa;
+    lc_osa_pattern osa;
+    lc_filter_table filter;
+    int mesh_count;                 /* index = accel mesh index */
+    lc_render_mesh *meshes;
+    lc_accel *accel;
+    int lamp_count;
+    lc_shade_lamp *lamps;
+    const char **lamp_names;
+    uint64_t triangles;
+} lc_render_state;
+
+/* Builds the state for `scene`. On error everything built so far is freed. */
+lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag);
+void lc_render_state_free(lc_render_state *state);
+
+/* world_from_object of an object or the camera: T·R·S, R from rotation_euler or look_at. */
+lc_status lc_render_object_matrix(const float location[3], const float rotation_euler[3],
+                                  const float scale[3], bool has_look_at,
+                                  const float look_at[3], lc_mat4 *out, lc_diag *diag);
+
+#endif

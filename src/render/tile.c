@@ -1,0 +1,263 @@
+/* Shading one tile (see tile.h). BI's per-pixel flow (bi-lamp-model.md §8): the samples of a
+ * pixel are traced, grouped by the BI triangle they hit, and each group is shaded once at
+ * the centLut-quantised centroid of its samples (every sample with Full OSA), on the plane of
+ * its face; the colour is splatted with the group's mask weights; the sky goes under what is
+ * not covered (`sky_tile`, alpha-under). */
+#include "render/tile.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/diag.h"
+
+lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count)
+{
+    memset(counts, 0, sizeof *counts);
+    counts->lamp_shadow_rays = calloc((size_t)(lamp_count > 0 ? lamp_count : 1), sizeof(uint64_t));
+    return counts->lamp_shadow_rays ? LC_OK : LC_ERROR_NOMEM;
+}
+
+void lc_tile_counts_add(lc_tile_counts *into, const lc_tile_counts *from, int lamp_count)
+{
+    into->camera_rays += from->camera_rays;
+    into->shading_points += from->shading_points;
+    into->shadow_rays += from->shadow_rays;
+    into->adaptive_early_exits += from->adaptive_early_exits;
+    if (into->lamp_shadow_rays && from->lamp_shadow_rays)
+        for (int i = 0; i < lamp_count; i++)
+            into->lamp_shadow_rays[i] += from->lamp_shadow_rays[i];
+}
+
+void lc_tile_counts_free(lc_tile_counts *counts)
+{
+    free(counts->lamp_shadow_rays);
+    memset(counts, 0, sizeof *counts);
+}
+
+lc_status lc_tile_worker_init(lc_tile_worker *worker, const lc_render_state *state, int tile_size)
+{
+    memset(worker, 0, sizeof *worker);
+    worker->state = state;
+    worker->tile_size = tile_size;
+    size_t side = (size_t)tile_size + 2;
+    worker->buffer = malloc(side * side * 4 * sizeof(float));
+    return worker->buffer ? LC_OK : LC_ERROR_NOMEM;
+}
+
+void lc_tile_worker_free(lc_tile_worker *worker)
+{
+    free(worker->buffer);
+    memset(worker, 0, sizeof *worker);
+}
+
+/* The BI triangle a sample hit: samples hitting the same one are shaded together. */
+typedef struct hit_group {
+    lc_accel_hit hit;
+    uint32_t mask;
+} hit_group;
+
+static lc_vec3 vertex(const lc_mesh *m, uint32_t i)
+{
+    return lc_v3(m->positions[3 * i], m->positions[3 * i + 1], m->positions[3 * i + 2]);
+}
+
+static lc_vec3 vertex_normal(const lc_mesh *m, uint32_t i)
+{
+    return lc_v3(m->normals[3 * i], m->normals[3 * i + 1], m->normals[3 * i + 2]);
+}
+
+/* The sky colour through BI position (xs, ys) (`shadeSkyView` without textures): the horizon,
+ * or with Blend (1 − b)·horizon + b·zenith, b = |0.5 + view.y| of the unit camera-space view
+ * vector, BI's non-Real sky. */
+static void sky_color(const lc_render_state *state, float xs, float ys, float out[3])
+{
+    const lc_world *w = &state->scene->world;
+    if (!w->use_sky_blend) {
+        memcpy(out, w->horizon_color, 3 * sizeof(float));
+        return;
+    }
+    lc_camera_ray ray;
+    lc_camera_ray_at(&state->camera, xs, ys, &ray, NULL);
+    float b = fabsf(0.5f + ray.dir.y);
+    if (b > 1.0f)
+        b = 1.0f;
+    for (int c = 0; c < 3; c++)
+        out[c] = (1.0f - b) * w->horizon_color[c] + b * w->zenith_color[c];
+}
+
+/* Shades the group's triangle at BI position (xs, ys): the view ray meets the face plane
+ * (`shade_input_calc_viewco`), the normal is the face's or the interpolated vertex normal,
+ * both turned toward the viewer. */
+static void shade_at(const lc_render_state *state, const hit_group *g, float xs, float ys,
+                     float out_rgb[3])
+{
+    const lc_scene *scene = state->scene;
+    const lc_render_mesh *rm = &state->meshes[g->hit.mesh];
+    const lc_mesh *m = &rm->mesh;
+    const uint32_t *f = &m->faces[4 * g->hit.face];
+    uint32_t ia = f[0], ib = g->hit.triangle ? f[2] : f[1], ic = g->hit.triangle ? f[3] : f[2];
+    lc_vec3 a = vertex(m, ia), b = vertex(m, ib), c = vertex(m, ic);
+
+    lc_camera_ray ray;
+    lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
+    lc_vec3 fn = lc_v3(m->face_normals[3 * g->hit.face], m->face_normals[3 * g->hit.face + 1],
+                       m->face_normals[3 * g->hit.face + 2]);
+    if (lc_v3_dot(fn, fn) == 0.0f)
+        fn = g->hit.ng;
+    float denom = lc_v3_dot(fn, ray.dir);
+    float t = denom != 0.0f ? lc_v3_dot(lc_v3_sub(a, ray.origin), fn) / denom : g->hit.t;
+    if (!isfinite(t))
+        t = g->hit.t;
+    lc_vec3 p = lc_v3_add(ray.origin, lc_v3_scale(ray.dir, t));
+    lc_vec3 to_eye = lc_v3_neg(ray.dir);
+
+    /* Two-sided: the face normal, and the vertex normals with it, face the viewer. */
+    float flip = lc_v3_dot(fn, to_eye) < 0.0f ? -1.0f : 1.0f;
+    lc_vec3 n = lc_v3_scale(fn, flip);
+    if (m->smooth && m->normals) {
+        lc_vec3 e0 = lc_v3_sub(b, a), e1 = lc_v3_sub(c, a), e2 = lc_v3_sub(p, a);
+        float d00 = lc_v3_dot(e0, e0), d01 = lc_v3_dot(e0, e1), d11 = lc_v3_dot(e1, e1);
+        float d20 = lc_v3_dot(e2, e0), d21 = lc_v3_dot(e2, e1);
+        float det = d00 * d11 - d01 * d01;
+        if (det != 0.0f) {
+            float u = (d11 * d20 - d01 * d21) / det, v = (d00 * d21 - d01 * d20) / det;
+            lc_vec3 vn = lc_v3_add(lc_v3_add(lc_v3_scale(vertex_normal(m, ia), 1.0f - u - v),
+                                             lc_v3_scale(vertex_normal(m, ib), u)),
+                                   lc_v3_scale(vertex_normal(m, ic), v));
+            vn = lc_v3_normalize(vn);
+            if (lc_v3_dot(vn, vn) > 0.0f && isfinite(vn.x))
+                n = lc_v3_scale(vn, flip);
+        }
+    }
+
+    lc_shade_input in;
+    memset(&in, 0, sizeof in);
+    in.position = p;
+    in.normal = n;
+    in.to_eye = to_eye;
+    in.smooth = m->smooth;
+    in.smooth_threshold = m->smooth_threshold;
+    in.object_layers = rm->object->layers;
+    in.render_layers = (1u << LC_SCENE_LAYER_COUNT) - 1u; /* BI's default render layer: all 20 */
+    in.compat = scene->compat;
+    in.use_shadows = scene->render.use_shadows;
+    in.use_raytrace = scene->render.use_raytrace;
+    in.material = rm->material;
+    memcpy(in.world_ambient, scene->world.ambient_color, sizeof in.world_ambient);
+    lc_shade_result res;
+    lc_shade_sample(&in, state->lamps, state->lamp_count, NULL, NULL, &res);
+    memcpy(out_rgb, res.combined, 3 * sizeof(float));
+}
+
+static bool trace(const lc_render_state *state, float xs, float ys, lc_accel_hit *hit)
+{
+    lc_camera_ray ray;
+    lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
+    return lc_accel_intersect(state->accel, ray.origin, ray.dir, ray.t_min, ray.t_max, hit);
+}
+
+/* One source pixel with OSA: traced, grouped, shaded and splatted into buf at (bx, by). */
+static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float *buf, int bw,
+                             int bh, int bx, int by, bool owned, lc_tile_counts *counts)
+{
+    const lc_osa_pattern *osa = &state->osa;
+    hit_group groups[LC_OSA_MAX];
+    int ng = 0;
+    for (int s = 0; s < osa->count; s++) {
+        float xs, ys;
+        lc_camera_sample_position(&state->camera, sx, sy, osa->jit[s][0], osa->jit[s][1], &xs, &ys);
+        lc_accel_hit hit;
+        if (!trace(state, xs, ys, &hit))
+            continue;
+        int g = 0;
+        while (g < ng && !(groups[g].hit.mesh == hit.mesh && groups[g].hit.face == hit.face &&
+                           groups[g].hit.triangle == hit.triangle))
+            g++;
+        if (g == ng) {
+            groups[ng].hit = hit;
+            groups[ng++].mask = 0;
+        }
+        groups[g].mask |= 1u << s;
+    }
+    if (owned)
+        counts->camera_rays += (uint64_t)osa->count;
+
+    for (int g = 0; g < ng; g++) {
+        const lc_material *mat = state->meshes[groups[g].hit.mesh].material;
+        float w[3][3], rgba[4] = {0, 0, 0, 1}, xs, ys;
+        if (mat->use_full_oversampling) {
+            for (int s = 0; s < osa->count; s++) {
+                if (!(groups[g].mask & (1u << s)))
+                    continue;
+                lc_camera_sample_position(&state->camera, sx, sy, osa->jit[s][0], osa->jit[s][1], &xs, &ys);
+                shade_at(state, &groups[g], xs, ys, rgba);
+                lc_filter_mask_weights(&state->filter, 1u << s, w);
+                lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
+                if (owned)
+                    counts->shading_points++;
+            }
+        } else {
+            float dx, dy;
+            lc_osa_centroid(osa, groups[g].mask, &dx, &dy);
+            lc_camera_sample_position(&state->camera, sx, sy, dx, dy, &xs, &ys);
+            shade_at(state, &groups[g], xs, ys, rgba);
+            lc_filter_mask_weights(&state->filter, groups[g].mask, w);
+            lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
+            if (owned)
+                counts->shading_points++;
+        }
+    }
+}
+
+void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
+                    int origin_x, int origin_y, lc_tile_counts *counts)
+{
+    const lc_render_state *state = worker->state;
+    const lc_camera *cam = &state->camera;
+    float xs, ys, sky[3];
+
+    if (!state->use_osa) {
+        /* One sample at the pixel centre, neither filtered nor spread. */
+        for (int y = y0; y < y1; y++)
+            for (int x = x0; x < x1; x++) {
+                float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
+                lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
+                hit_group g;
+                counts->camera_rays++;
+                if (trace(state, xs, ys, &g.hit)) {
+                    g.mask = 1;
+                    shade_at(state, &g, xs, ys, px);
+                    counts->shading_points++;
+                } else {
+                    sky_color(state, xs, ys, px);
+                }
+                px[3] = 1.0f;
+            }
+        return;
+    }
+
+    /* Source pixels: the tile and a one-pixel ring (outside the frame too, as BI's apron). */
+    int bw = x1 - x0 + 2, bh = y1 - y0 + 2;
+    float *buf = worker->buffer;
+    memset(buf, 0, (size_t)bw * (size_t)bh * 4 * sizeof(float));
+    for (int sy = y0 - 1; sy <= y1; sy++)
+        for (int sx = x0 - 1; sx <= x1; sx++) {
+            bool owned = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
+            source_pixel_osa(state, sx, sy, buf, bw, bh, sx - x0 + 1, sy - y0 + 1, owned, counts);
+        }
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            const float *src = buf + 4 * ((size_t)(y - y0 + 1) * (size_t)bw + (size_t)(x - x0 + 1));
+            float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
+            memcpy(px, src, 4 * sizeof(float));
+            if (px[3] < 1.0f) {
+                lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
+                sky_color(state, xs, ys, sky);
+                float under = 1.0f - px[3];
+                for (int c = 0; c < 3; c++)
+                    px[c] += under * sky[c];
+                px[3] = 1.0f;
+            }
+        }
+}
