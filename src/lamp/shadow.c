@@ -1,0 +1,187 @@
+#include "lamp/shadow.h"
+
+#include "qmc/qmc.h"
+
+/* Generates the distinct rays of one call in order 0, 1, 2, …: the Halton iterator can only
+ * step forward, so rays are always produced sequentially. */
+typedef struct lc_shadow_gen {
+    const lc_shadow_query *q;
+    uint32_t max;
+    bool disc;        /* rays end on the disc (do_soft and soft size ≠ 0) */
+    bool halton;
+    float soft_size;
+    lc_qmc_point offset;
+    lc_qmc_halton_state halton_state;
+    uint32_t basis_count; /* origins whose (ru, rv) are cached below */
+    lc_vec3 ru[LC_SHADOW_BATCH], rv[LC_SHADOW_BATCH];
+    uint32_t traced;  /* lanes handed to the callback */
+} lc_shadow_gen;
+
+static uint32_t lc_shadow_samples(const lc_lamp *lamp)
+{
+    int s = lamp->shadow_ray_samples;
+    if (s < 1) return 1;
+    if (s > LC_SHADOW_MAX_SAMPLES) return LC_SHADOW_MAX_SAMPLES;
+    return (uint32_t)s;
+}
+
+/* BI caps OSA at 16; the cap also bounds max by LC_SHADOW_MAX_RAYS. */
+static uint32_t lc_shadow_osa(const lc_shadow_query *q)
+{
+    return q->osa > 16 ? 16 : q->osa;
+}
+
+uint32_t lc_shadow_max_samples(const lc_shadow_query *query)
+{
+    uint32_t s = lc_shadow_samples(query->lamp);
+    uint32_t tot = s * s, osa = lc_shadow_osa(query);
+    bool do_soft = tot >= 2;
+    if (query->face_full_osa && osa > 0) return do_soft ? tot / osa + 1 : 1;
+    return do_soft ? tot : (osa > 4 ? osa : 5);
+}
+
+/* ortho_basis of v = normalize(start − lamp), per origin (2.79 ortho_basis_v3v3_v3, 2.49
+ * VecOrthoBasisf). */
+static void lc_shadow_basis(const lc_shadow_query *q, lc_vec3 start, lc_vec3 *ru, lc_vec3 *rv)
+{
+    lc_vec3 v = lc_v3_normalize(lc_v3_sub(start, q->lamp_position));
+    if (q->compat == LC_COMPAT_249) lc_qmc_ortho_basis_249(v, ru, rv);
+    else lc_qmc_ortho_basis(v, ru, rv);
+}
+
+/* Ray j of the sequence: start and end point as ray_shadow_qmc builds them. */
+static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 *end)
+{
+    const lc_shadow_query *q = g->q;
+    uint32_t o = j % q->origin_count;
+    *start = q->origins[o];
+    *end = q->lamp_position;
+    if (!g->disc) return;
+
+    lc_qmc_point s = g->halton ? lc_qmc_halton_next(&g->halton_state)
+                               : lc_qmc_hammersley_sample(j, g->max, g->offset);
+    lc_vec3 ru, rv;
+    if (o < g->basis_count) {
+        ru = g->ru[o];
+        rv = g->rv[o];
+    } else {
+        lc_shadow_basis(q, *start, &ru, &rv);
+    }
+    lc_qmc_disc d = lc_qmc_sample_disc(s, g->soft_size);
+    /* BI forms the tangent-plane offset first, then adds it to the lamp position. */
+    lc_vec3 off = lc_v3(d.dx * ru.x + d.dy * rv.x, d.dx * ru.y + d.dy * rv.y,
+                        d.dx * ru.z + d.dy * rv.z);
+    *end = lc_v3_add(q->lamp_position, off);
+}
+
+/* Traces distinct rays [from, to) in batches of at most 16 lanes and stores 0/1 per ray.
+ * A ray whose length normalize_v3 reports as 0 (|d|² ≤ 1e-35) has dist 0 in BI, so nothing
+ * can hit it: it is stored as lit without a lane. */
+static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_t *blocked,
+                            lc_shadow_occluded_fn occluded, void *ctx)
+{
+    lc_vec3 org[LC_SHADOW_BATCH], dir[LC_SHADOW_BATCH];
+    float tfar[LC_SHADOW_BATCH];
+    uint32_t idx[LC_SHADOW_BATCH];
+    uint32_t j = from;
+    while (j < to) {
+        uint32_t lanes = 0;
+        for (; j < to && lanes < LC_SHADOW_BATCH; j++) {
+            lc_vec3 start, end;
+            lc_shadow_ray(g, j, &start, &end);
+            lc_vec3 d = lc_v3_sub(end, start);
+            float len2 = lc_v3_dot(d, d);
+            if (!(len2 > 1e-35f)) {
+                blocked[j] = 0;
+                continue;
+            }
+            float len = sqrtf(len2);
+            org[lanes] = start;
+            dir[lanes] = lc_v3_scale(d, 1.0f / len);
+            tfar[lanes] = len;
+            idx[lanes] = j;
+            lanes++;
+        }
+        if (lanes == 0) continue;
+        uint32_t mask = occluded(ctx, lanes, org, dir, tfar);
+        for (uint32_t l = 0; l < lanes; l++) blocked[idx[l]] = (uint8_t)((mask >> l) & 1u);
+        g->traced += lanes;
+    }
+}
+
+float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_fn occluded,
+                               void *ctx, lc_shadow_stats *stats)
+{
+    if (stats) {
+        stats->rays = 0;
+        stats->rays_traced = 0;
+        stats->bi_samples = 0;
+        stats->early_exit = false;
+    }
+    if (!query || !query->lamp || !query->origins || query->origin_count == 0 || !occluded)
+        return 1.0f;
+
+    const lc_lamp *lamp = query->lamp;
+    uint32_t samples = lc_shadow_samples(lamp);
+    bool do_soft = samples * samples >= 2;
+
+    lc_shadow_gen g;
+    g.q = query;
+    g.max = lc_shadow_max_samples(query);
+    g.soft_size = lamp->shadow_soft_size;
+    g.disc = do_soft && g.soft_size != 0.0f;
+    g.halton = lamp->shadow_ray_sample_method != LC_SHADOW_CONSTANT_QMC;
+    g.traced = 0;
+    g.basis_count = 0;
+    if (g.disc) {
+        if (g.halton) lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
+        else g.offset = lc_qmc_hammersley_offset(&query->key);
+        uint32_t nb = query->origin_count < g.max ? query->origin_count : g.max;
+        if (nb > LC_SHADOW_BATCH) nb = LC_SHADOW_BATCH;
+        for (uint32_t o = 0; o < nb; o++)
+            lc_shadow_basis(query, query->origins[o], &g.ru[o], &g.rv[o]);
+        g.basis_count = nb;
+    }
+
+    /* Without the disc, ray n is ray n mod origin_count (same start, end at the lamp):
+     * only the first `distinct` rays exist. */
+    bool periodic = !g.disc;
+    uint32_t distinct = periodic && query->origin_count < g.max ? query->origin_count : g.max;
+
+    /* min_adapt_samples = 4: the rule needs max > 4 and a positive threshold; it is first
+     * checked after ray max/3 + 1. */
+    float thresh = lamp->shadow_adaptive_threshold;
+    bool adaptive = g.halton && g.max > 4 && thresh > 0.0f;
+    uint32_t first = adaptive ? g.max / 3 + 1 : g.max;
+    if (first > distinct) first = distinct;
+
+    uint8_t blocked[LC_SHADOW_MAX_RAYS];
+    lc_shadow_trace(&g, 0, first, blocked, occluded, ctx);
+    uint32_t have = first;
+
+    /* Replay ray_shadow_qmc's loop over the traced results. */
+    float fac = 0.0f;
+    uint32_t n = 0;
+    while (n < g.max) {
+        uint32_t j = periodic ? n % query->origin_count : n;
+        if (j >= have) {
+            uint32_t next = have + LC_SHADOW_BATCH < distinct ? have + LC_SHADOW_BATCH : distinct;
+            lc_shadow_trace(&g, have, next, blocked, occluded, ctx);
+            have = next;
+        }
+        if (blocked[j]) fac += 1.0f;
+        n++;
+        if (adaptive && n > g.max / 3) {
+            float f = fac / (float)n;
+            if (f > 1.0f - thresh || f < thresh) break;
+        }
+    }
+
+    if (stats) {
+        stats->rays = periodic && query->origin_count < n ? query->origin_count : n;
+        stats->rays_traced = g.traced;
+        stats->bi_samples = n;
+        stats->early_exit = n < g.max;
+    }
+    return 1.0f - fac / (float)n;
+}

@@ -1,0 +1,91 @@
+/* BI's ray-traced shadow estimator for a point lamp (rayshade.c ray_shadow_qmc, 2.79 at
+ * depth 0; 2.49 differs only in the ortho basis), with occlusion delegated to a callback so
+ * the estimator can run without a renderer: the renderer passes Embree, tests pass fakes.
+ *
+ * The estimate is BI's sequential loop, reproduced exactly, but the rays are traced in
+ * batches of up to LC_SHADOW_BATCH through the callback:
+ *   - Constant QMC (Hammersley) traces every ray in batches of 16.
+ *   - Adaptive QMC (Halton) traces the first max/3 + 1 rays (the exit rule cannot fire
+ *     earlier), then continues 16 at a time; the exit rule is replayed ray by ray over the
+ *     results, so the fraction and the counted rays equal the sequential loop's. Lanes after
+ *     the exit are traced but not counted.
+ *   - Rays that are identical in BI's loop (no disc: a hard shadow, or Soft Size 0 — ray n
+ *     repeats ray n mod origin_count) are traced once and counted once; their result is
+ *     reused wherever BI would trace them again, so the fraction is still BI's.
+ *
+ * Everything is pure and reentrant: no allocation (at most LC_SHADOW_MAX_RAYS results live
+ * on the stack), no global state; any number of threads may call it at once on shared const
+ * queries, as long as the callback itself is thread-safe for its ctx. */
+#ifndef LC_LAMP_SHADOW_H
+#define LC_LAMP_SHADOW_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "core/rng.h"
+#include "core/vec.h"
+#include "lucerna/lamp.h"
+
+enum {
+    LC_SHADOW_BATCH = 16,          /* rays per callback call, at most */
+    LC_SHADOW_MAX_SAMPLES = 16,    /* shadow_ray_samples is clamped to 1 … this */
+    LC_SHADOW_MAX_RAYS = 16 * 16 + 1 /* max of one call: tot/osa + 1 with osa = 1 */
+};
+
+/* Tests `count` (1 … LC_SHADOW_BATCH) rays for occlusion and returns a mask with bit i set
+ * when ray i is blocked. origins[i] is the ray start, dirs[i] a unit direction, tfar[i] > 0
+ * the distance to the lamp sample point (hits count only for 0 < t < tfar, BI's test). The
+ * arrays are owned by the estimator and valid only during the call. The callback is called
+ * on the calling thread; the renderer maps it onto lc_accel_occluded16 (which skips the
+ * originating face and applies the layer mask, both carried in ctx). Bits at or above
+ * `count` are ignored. */
+typedef uint32_t (*lc_shadow_occluded_fn)(void *ctx, uint32_t count, const lc_vec3 *origins,
+                                          const lc_vec3 *dirs, const float *tfar);
+
+/* One estimator call: one lamp seen from one shading sample. Plain data, caller-owned;
+ * `lamp` and `origins` are borrowed for the duration of the call only. */
+typedef struct lc_shadow_query {
+    lc_vec3 lamp_position;   /* lar->co, in the same space as the origins */
+    const lc_lamp *lamp;     /* shadow_ray_samples, shadow_soft_size (disc diameter),
+                              * shadow_ray_sample_method, shadow_adaptive_threshold */
+    lc_compat compat;        /* selects the ortho basis (2.49 VecOrthoBasisf / 2.79) */
+    const lc_vec3 *origins;  /* ray origins: the shading point, or with OSA the jittered
+                              * origins of ray_shadow_jittered_coords in BI's visit order
+                              * (the caller builds them); ray n starts at
+                              * origins[n % origin_count] */
+    uint32_t origin_count;   /* ≥ 1 */
+    bool face_full_osa;      /* the face is shaded with Full OSA (R_FULL_OSA) */
+    uint32_t osa;            /* OSA samples per pixel, 0 = OSA off */
+    lc_rng_key key;          /* (seed, pixel, shading sample, lamp) of this call */
+} lc_shadow_query;
+
+typedef struct lc_shadow_stats {
+    uint32_t rays;        /* distinct rays whose result entered the estimate (the contract's
+                           * shadow_rays: BI's `samples`, duplicates counted once) */
+    uint32_t rays_traced; /* rays handed to the callback, including lanes past an exit */
+    uint32_t bi_samples;  /* BI's `samples` at the end of its loop (the divisor n) */
+    bool early_exit;      /* the adaptive rule stopped the loop before max */
+} lc_shadow_stats;
+
+/* The ray count `max_samples` of ray_shadow_qmc for this query:
+ * do_soft = samples² ≥ 2; with Full OSA (face_full_osa and osa > 0):
+ * do_soft ? samples²/osa + 1 : 1; otherwise do_soft ? samples² : (osa > 4 ? osa : 5).
+ * samples is clamped to 1 … LC_SHADOW_MAX_SAMPLES. Pure. */
+uint32_t lc_shadow_max_samples(const lc_shadow_query *query);
+
+/* The light fraction shadfac[3] = 1 − fac/n of ray_shadow_qmc (1 = fully lit, 0 = fully
+ * shadowed) for an opaque-shadow receiver. Soft (do_soft): ray n ends at
+ * lamp + dx·ru + dy·rv, (ru, rv) = ortho_basis(normalize(start − lamp)), (dx, dy) the disc
+ * sample n (radius soft_size/2) of the Hammersley points with the key's offset (Constant
+ * QMC) or of the Halton sequence from the key's start (Adaptive QMC, with the early exit
+ * when max > 4, threshold > 0 and n > max/3, on fac/n > 1 − threshold or fac/n < threshold).
+ * Hard: every ray ends at the lamp. A ray whose start equals its end is never blocked (BI
+ * accepts 0 < t < dist only) and is not handed to the callback.
+ *
+ * `stats` may be NULL; when given it is overwritten (not accumulated). A NULL query, lamp,
+ * origins or callback, or origin_count 0, returns 1 with zero stats and calls nothing.
+ * Thread-safe as described at the top. */
+float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_fn occluded,
+                               void *ctx, lc_shadow_stats *stats);
+
+#endif

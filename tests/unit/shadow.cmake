@@ -1,0 +1,1 @@
+lc_test(shadow unit/test_shadow.c unit lc_lamp lc_qmc lc_core)
