@@ -1,0 +1,1 @@
+lc_test(render_more analytic/test_render_more.c analytic lc_render lc_io)
