@@ -128,6 +128,7 @@ typedef struct cam_case {
     int vertical;       /* sensor_fit VERTICAL, else AUTO (landscape: horizontal) */
     int compat279;
     double shift_x, shift_y;
+    int rotated;        /* the camera at (1, −2, 0.5) looking down +Y instead of at the origin down −Z */
 } cam_case;
 
 static void camera_case(const cam_case *cc)
@@ -153,11 +154,12 @@ static void camera_case(const cam_case *cc)
         "         use_antialiasing: false, color_management: NONE}\n"
         "world: {horizon_color: [0, 0, 0]}\n"
         "camera: {type: %s, lens: %g, sensor_width: %g, sensor_height: %g, sensor_fit: %s,\n"
-        "         ortho_scale: %g, shift_x: %.9g, shift_y: %.9g, location: [0, 0, 0],\n"
-        "         rotation_euler: [0, 0, 0]}\n"
+        "         ortho_scale: %g, shift_x: %.9g, shift_y: %.9g, %s}\n"
         "materials:\n",
         cc->compat279 ? "2.79" : "2.49", CW, CH, cc->ortho ? "ORTHO" : "PERSP", lens, sensor_w,
-        sensor_h, cc->vertical ? "VERTICAL" : "AUTO", ortho_scale, cc->shift_x, cc->shift_y);
+        sensor_h, cc->vertical ? "VERTICAL" : "AUTO", ortho_scale, cc->shift_x, cc->shift_y,
+        cc->rotated ? "location: [1, -2, 0.5], rotation_euler: [1.57079633, 0, 0]"
+                    : "location: [0, 0, 0], rotation_euler: [0, 0, 0]");
     for (int k = 0; k < NCUBES; k++)
         len += snprintf(text + len, sizeof text - (size_t)len,
                         "  - {name: c%d, use_shadeless: true, diffuse_color: [%g, 1, 0.5]}\n", k,
@@ -176,10 +178,16 @@ static void camera_case(const cam_case *cc)
             Y = (ys - CH / 2.0 + sy) * z / f;
             half = 0.3 * z / f;
         }
+        /* Camera space (X, Y, −z); rotated: Rx(π/2) takes camera x, y, −z to world X, Z, +Y. */
+        double loc[3] = {X, Y, -z}, scale[3] = {half, half, half * 0.01};
+        if (cc->rotated) {
+            loc[0] = 1 + X, loc[1] = -2 + z, loc[2] = 0.5 + Y;
+            scale[1] = half * 0.01, scale[2] = half;
+        }
         len += snprintf(text + len, sizeof text - (size_t)len,
                         "  - {name: Cube%d, type: MESH, material: c%d, location: [%.9g, %.9g, %.9g],\n"
                         "     scale: [%.9g, %.9g, %.9g], mesh: {primitive: CUBE, radius: 1}}\n",
-                        k, k, X, Y, -z, half, half, half * 0.01);
+                        k, k, loc[0], loc[1], loc[2], scale[0], scale[1], scale[2]);
     }
     lc_scene *scene = load_text(cc->label, text, NULL, 0);
     if (!scene)
@@ -218,19 +226,22 @@ static void camera_case(const cam_case *cc)
 static void test_camera(void)
 {
     static const cam_case cases[] = {
-        {"persp 2.49", 0, 0, 0, 0, 0},
-        {"persp 2.49 shift", 0, 0, 0, 0.05, -0.1},
-        {"persp 2.49 vertical shift", 0, 1, 0, 0.05, -0.1},
-        {"persp 2.79", 0, 0, 1, 0, 0},
-        {"persp 2.79 shift", 0, 0, 1, 0.05, -0.1},
-        {"persp 2.79 vertical", 0, 1, 1, 0, 0},
-        {"persp 2.79 vertical shift", 0, 1, 1, 0.05, -0.1},
-        {"ortho 2.49", 1, 0, 0, 0, 0},
-        {"ortho 2.49 shift", 1, 0, 0, -0.07, 0.06},
-        {"ortho 2.49 vertical shift", 1, 1, 0, -0.07, 0.06},
-        {"ortho 2.79 shift", 1, 0, 1, -0.07, 0.06},
-        {"ortho 2.79 vertical", 1, 1, 1, 0, 0},
-        {"ortho 2.79 vertical shift", 1, 1, 1, -0.07, 0.06},
+        {"persp 2.49", 0, 0, 0, 0, 0, 0},
+        {"persp 2.49 shift", 0, 0, 0, 0.05, -0.1, 0},
+        {"persp 2.49 vertical shift", 0, 1, 0, 0.05, -0.1, 0},
+        {"persp 2.79", 0, 0, 1, 0, 0, 0},
+        {"persp 2.79 shift", 0, 0, 1, 0.05, -0.1, 0},
+        {"persp 2.79 vertical", 0, 1, 1, 0, 0, 0},
+        {"persp 2.79 vertical shift", 0, 1, 1, 0.05, -0.1, 0},
+        {"ortho 2.49", 1, 0, 0, 0, 0, 0},
+        {"ortho 2.49 shift", 1, 0, 0, -0.07, 0.06, 0},
+        {"ortho 2.49 vertical shift", 1, 1, 0, -0.07, 0.06, 0},
+        {"ortho 2.79 shift", 1, 0, 1, -0.07, 0.06, 0},
+        {"ortho 2.79 vertical", 1, 1, 1, 0, 0, 0},
+        {"ortho 2.79 vertical shift", 1, 1, 1, -0.07, 0.06, 0},
+        {"persp 2.49 shift rotated", 0, 0, 0, 0.05, -0.1, 1},
+        {"persp 2.79 vertical shift rotated", 0, 1, 1, 0.05, -0.1, 1},
+        {"ortho 2.49 vertical shift rotated", 1, 1, 0, -0.07, 0.06, 1},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         camera_case(&cases[i]);
