@@ -218,6 +218,25 @@ expect_rc 1 "render into a missing folder"
 check "no folder created" [ ! -e nowhere ]
 check "a failed write leaves nothing" empty_dir "$T/work"
 
+# Interrupted (SIGINT, then SIGTERM): exit 1, no new file, an existing output untouched.
+# 1600 × 1600 with 16 samples takes seconds, far longer than the 0.5 s before the signal.
+for sig in INT TERM; do
+    echo old >big.png
+    "$CLI" render "$T/scenes/plane.yaml" --set render.resolution_x=1600 --set render.resolution_y=1600 \
+        --set render.use_antialiasing=true --set render.antialiasing_samples=16 -o big.png \
+        >"$T/out" 2>"$T/err" &
+    pid=$!
+    sleep 0.5
+    kill -$sig $pid
+    wait $pid
+    RC=$?
+    expect_rc 1 "render interrupted by SIG$sig"
+    err_has "interrupted" "render interrupted by SIG$sig"
+    check "SIG$sig leaves the existing output untouched" [ "$(cat big.png)" = old ]
+    rm -f big.png
+    check "SIG$sig leaves no temporary file" empty_dir "$T/work"
+done
+
 # ---- --region ----
 run render "$PLANE" --region 10 5 42 29 -o region.png
 expect_rc 0 "render --region"
