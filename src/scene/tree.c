@@ -1,6 +1,7 @@
 #include "scene/tree.h"
 
 #include <libfyaml.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -152,10 +153,50 @@ static bool is_str_tag(struct fy_token *tag)
                  (len == 21 && !memcmp(t, "tag:yaml.org,2002:str", 21)));
 }
 
+/* Rejects what no scene needs and libfyaml 0.7 mishandles: control bytes, invalid UTF-8
+ * (a directive followed by a stray byte makes its scanner loop forever) and directives. */
+static lc_status prescan(const unsigned char *p, size_t size, const char *file, lc_diag *diag)
+{
+    int line = 1, column = 1;
+    for (size_t i = 0; i < size;) {
+        unsigned char b = p[i];
+        if (b == '\n') {
+            line++, column = 1, i++;
+            continue;
+        }
+        if ((b < 0x20 && b != '\t' && b != '\r') || b == 0x7F)
+            return lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                               "expected text; got the control byte 0x%02X", b);
+        if (b == '%' && column == 1)
+            return lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                               "expected a mapping; got a directive (directives are not supported)");
+        size_t len = b < 0x80 ? 1 : (b & 0xE0) == 0xC0 ? 2 : (b & 0xF0) == 0xE0 ? 3 : (b & 0xF8) == 0xF0 ? 4 : 0;
+        uint32_t cp = len == 1 ? b : len == 2 ? (b & 0x1Fu) : len == 3 ? (b & 0x0Fu) : (b & 0x07u);
+        bool ok = len > 0 && i + len <= size;
+        for (size_t k = 1; ok && k < len; k++) {
+            ok = (p[i + k] & 0xC0) == 0x80;
+            cp = (cp << 6) | (p[i + k] & 0x3Fu);
+        }
+        /* No overlong forms, surrogates or code points past U+10FFFF. */
+        static const uint32_t min_cp[5] = {0, 0, 0x80, 0x800, 0x10000};
+        if (ok && (cp < min_cp[len] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF))
+            ok = false;
+        if (!ok)
+            return lc_diag_set(diag, LC_ERROR_INVALID, file, line, column, "",
+                               "expected UTF-8 text; got the byte 0x%02X", b);
+        i += len;
+        column++;
+    }
+    return LC_OK;
+}
+
 lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml_node **out,
                         lc_diag *diag)
 {
     *out = NULL;
+    lc_status pre = prescan((const unsigned char *)data, size, file, diag);
+    if (pre != LC_OK)
+        return pre;
     struct fy_diag_cfg dcfg;
     fy_diag_cfg_default(&dcfg);
     dcfg.fp = NULL;

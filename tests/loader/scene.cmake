@@ -1,1 +1,2 @@
 lc_test(loader loader/test_loader.c loader lc_scene)
+lc_test(loader_pathological loader/test_loader_pathological.c loader lc_scene)
