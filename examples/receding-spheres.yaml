@@ -34,3 +34,4 @@ objects:
       energy: 1.5
       distance: 20
       falloff_type: INVERSE_LINEAR
+      shadow_method: RAY_SHADOW

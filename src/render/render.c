@@ -230,5 +230,7 @@ lc_status lc_render_write(const lc_scene *scene, const lc_image *image, const ch
     o.seed = scene->render.seed;
     o.origin_x = origin_x;
     o.origin_y = origin_y;
+    int frame_height;
+    lc_scene_output_size(scene, &o.frame_width, &frame_height);
     return lc_image_write(path, image, &o, diag);
 }

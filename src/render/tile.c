@@ -10,6 +10,8 @@
 #include <string.h>
 
 #include "core/diag.h"
+#include "core/rng.h"
+#include "lamp/shadow.h"
 
 lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count)
 {
@@ -86,11 +88,111 @@ static void sky_color(const lc_render_state *state, float xs, float ys, float ou
         out[c] = (1.0f - b) * w->horizon_color[c] + b * w->zenith_color[c];
 }
 
+/* Where the view ray through BI position (xs, ys) meets the plane through `a` with normal
+ * `fn` (`shade_input_calc_viewco`); `fallback_t` for a ray parallel to the plane. */
+static lc_vec3 plane_point(const lc_render_state *state, float xs, float ys, lc_vec3 a, lc_vec3 fn,
+                           float fallback_t, lc_vec3 *dir)
+{
+    lc_camera_ray ray;
+    lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
+    float denom = lc_v3_dot(fn, ray.dir);
+    float t = denom != 0.0f ? lc_v3_dot(lc_v3_sub(a, ray.origin), fn) / denom : fallback_t;
+    if (!isfinite(t))
+        t = fallback_t;
+    if (dir)
+        *dir = ray.dir;
+    return lc_v3_add(ray.origin, lc_v3_scale(ray.dir, t));
+}
+
+/* One shading sample: what the shadow callback needs to know about it. */
+typedef struct shade_ctx {
+    const lc_render_state *state;
+    const hit_group *group;
+    int sx, sy;                     /* the source pixel */
+    uint32_t mask;                  /* the OSA samples it stands for */
+    uint32_t sample;                /* its index within the pixel, for the random numbers */
+    lc_vec3 plane_a, plane_n;       /* the face plane */
+    bool owned;                     /* count its work */
+    lc_tile_counts *counts;
+} shade_ctx;
+
+typedef struct occlusion_ctx {
+    const lc_accel *accel;
+    lc_accel_skip skip;
+    uint32_t layer_mask;
+} occlusion_ctx;
+
+static uint32_t occluded(void *vctx, uint32_t count, const lc_vec3 *origins, const lc_vec3 *dirs,
+                         const float *tfar)
+{
+    const occlusion_ctx *o = vctx;
+    if (count == 1)
+        return lc_accel_occluded(o->accel, origins[0], dirs[0], tfar[0], &o->skip, o->layer_mask) ? 1u : 0u;
+    return lc_accel_occluded16(o->accel, count, origins, dirs, tfar, &o->skip, o->layer_mask);
+}
+
+/* shadfac[3] of one lamp (`ray_shadow`): with OSA, the ray origins are the face-plane points
+ * under the covered sub-samples, in BI's visit order, when 1 < covered ≤ max
+ * (`ray_shadow_jittered_coords`); else the shading point. */
+static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lamp,
+                            const lc_shade_input *in)
+{
+    const shade_ctx *c = vctx;
+    const lc_render_state *state = c->state;
+    const lc_material *mat = state->meshes[c->group->hit.mesh].material;
+    lc_shadow_query q;
+    memset(&q, 0, sizeof q);
+    q.lamp_position = lamp->position;
+    q.lamp = lamp->lamp;
+    q.compat = in->compat;
+    q.face_full_osa = mat->use_full_oversampling;
+    q.osa = state->use_osa ? (uint32_t)state->osa.count : 0;
+    /* The ring of source pixels outside the frame is numbered too: pixel ids run over the
+     * frame grown by one pixel on every side. */
+    uint64_t pixel = (uint64_t)(c->sy + 1) * (uint64_t)(state->width + 2) + (uint64_t)(c->sx + 1);
+    q.key = lc_rng_key_make(state->scene->render.seed, pixel, c->sample, (uint32_t)lamp_index);
+
+    lc_vec3 origins[LC_OSA_MAX];
+    uint32_t n = 0;
+    int covered = __builtin_popcount(c->mask);
+    if (state->use_osa && covered > 1 && (uint32_t)covered <= lc_shadow_max_samples(&q)) {
+        for (int i = 0; i < state->osa.count; i++) {
+            int s = state->osa.shadow_order[i];
+            if (!(c->mask & (1u << s)))
+                continue;
+            float xs, ys;
+            lc_camera_sample_position(&state->camera, c->sx, c->sy, state->osa.jit[s][0],
+                                      state->osa.jit[s][1], &xs, &ys);
+            origins[n++] = plane_point(state, xs, ys, c->plane_a, c->plane_n, c->group->hit.t, NULL);
+        }
+    } else {
+        origins[n++] = in->position;
+    }
+    q.origins = origins;
+    q.origin_count = n;
+
+    occlusion_ctx o;
+    o.accel = state->accel;
+    o.skip.mesh = c->group->hit.mesh;
+    o.skip.face = c->group->hit.face;
+    /* isec.lay: the lamp's layers with Layer or "This Layer Only" shadows, else all. */
+    o.layer_mask = (lamp->lamp->use_own_layer || lamp->lamp->use_shadow_layer) ? lamp->layers : 0xFFFFFFFFu;
+    lc_shadow_stats st;
+    float f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    if (c->owned) {
+        c->counts->shadow_rays += st.rays;
+        c->counts->lamp_shadow_rays[lamp_index] += st.rays;
+        c->counts->adaptive_early_exits += st.early_exit ? 1u : 0u;
+    }
+    return f;
+}
+
 /* Shades the group's triangle at BI position (xs, ys): the view ray meets the face plane
  * (`shade_input_calc_viewco`), the normal is the face's or the interpolated vertex normal,
- * both turned toward the viewer. */
-static void shade_at(const lc_render_state *state, const hit_group *g, float xs, float ys,
-                     float out_rgb[3])
+ * both turned toward the viewer. `mask` and `sample` say which OSA samples it stands for. */
+static void shade_at(const lc_render_state *state, const hit_group *g, int sx, int sy,
+                     uint32_t mask, uint32_t sample, float xs, float ys, bool owned,
+                     lc_tile_counts *counts, float out_rgb[3])
 {
     const lc_scene *scene = state->scene;
     const lc_render_mesh *rm = &state->meshes[g->hit.mesh];
@@ -99,18 +201,13 @@ static void shade_at(const lc_render_state *state, const hit_group *g, float xs,
     uint32_t ia = f[0], ib = g->hit.triangle ? f[2] : f[1], ic = g->hit.triangle ? f[3] : f[2];
     lc_vec3 a = vertex(m, ia), b = vertex(m, ib), c = vertex(m, ic);
 
-    lc_camera_ray ray;
-    lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
     lc_vec3 fn = lc_v3(m->face_normals[3 * g->hit.face], m->face_normals[3 * g->hit.face + 1],
                        m->face_normals[3 * g->hit.face + 2]);
     if (lc_v3_dot(fn, fn) == 0.0f)
         fn = g->hit.ng;
-    float denom = lc_v3_dot(fn, ray.dir);
-    float t = denom != 0.0f ? lc_v3_dot(lc_v3_sub(a, ray.origin), fn) / denom : g->hit.t;
-    if (!isfinite(t))
-        t = g->hit.t;
-    lc_vec3 p = lc_v3_add(ray.origin, lc_v3_scale(ray.dir, t));
-    lc_vec3 to_eye = lc_v3_neg(ray.dir);
+    lc_vec3 dir;
+    lc_vec3 p = plane_point(state, xs, ys, a, fn, g->hit.t, &dir);
+    lc_vec3 to_eye = lc_v3_neg(dir);
 
     /* Two-sided: the face normal, and the vertex normals with it, face the viewer. */
     float flip = lc_v3_dot(fn, to_eye) < 0.0f ? -1.0f : 1.0f;
@@ -145,9 +242,12 @@ static void shade_at(const lc_render_state *state, const hit_group *g, float xs,
     in.use_raytrace = scene->render.use_raytrace;
     in.material = rm->material;
     memcpy(in.world_ambient, scene->world.ambient_color, sizeof in.world_ambient);
+    shade_ctx ctx = {state, g, sx, sy, mask, sample, a, fn, owned, counts};
     lc_shade_result res;
-    lc_shade_sample(&in, state->lamps, state->lamp_count, NULL, NULL, &res);
+    lc_shade_sample(&in, state->lamps, state->lamp_count, light_fraction, &ctx, &res);
     memcpy(out_rgb, res.combined, 3 * sizeof(float));
+    if (owned)
+        counts->shading_points++;
 }
 
 static bool trace(const lc_render_state *state, float xs, float ys, lc_accel_hit *hit)
@@ -191,21 +291,19 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
                 if (!(groups[g].mask & (1u << s)))
                     continue;
                 lc_camera_sample_position(&state->camera, sx, sy, osa->jit[s][0], osa->jit[s][1], &xs, &ys);
-                shade_at(state, &groups[g], xs, ys, rgba);
+                shade_at(state, &groups[g], sx, sy, 1u << s, (uint32_t)s, xs, ys, owned, counts, rgba);
                 lc_filter_mask_weights(&state->filter, 1u << s, w);
                 lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
-                if (owned)
-                    counts->shading_points++;
             }
         } else {
             float dx, dy;
             lc_osa_centroid(osa, groups[g].mask, &dx, &dy);
             lc_camera_sample_position(&state->camera, sx, sy, dx, dy, &xs, &ys);
-            shade_at(state, &groups[g], xs, ys, rgba);
+            /* the lowest covered sample names this shading sample */
+            uint32_t first = (uint32_t)__builtin_ctz(groups[g].mask);
+            shade_at(state, &groups[g], sx, sy, groups[g].mask, first, xs, ys, owned, counts, rgba);
             lc_filter_mask_weights(&state->filter, groups[g].mask, w);
             lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
-            if (owned)
-                counts->shading_points++;
         }
     }
 }
@@ -227,8 +325,7 @@ void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                 counts->camera_rays++;
                 if (trace(state, xs, ys, &g.hit)) {
                     g.mask = 1;
-                    shade_at(state, &g, xs, ys, px);
-                    counts->shading_points++;
+                    shade_at(state, &g, x, y, 1u, 0u, xs, ys, true, counts, px);
                 } else {
                     sky_color(state, xs, ys, px);
                 }
