@@ -14,7 +14,7 @@ endif()
 option(LC_WERROR "Treat warnings as errors" OFF)
 option(LC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
-set(LC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+set(LC_WARNINGS -Wall -Wextra -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes> $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>
     -Wno-unused-parameter -Wvla)
 if(LC_WERROR)
   list(APPEND LC_WARNINGS -Werror)

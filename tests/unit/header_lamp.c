@@ -1,0 +1,4 @@
+#include "lucerna/lamp.h"
+#include "lucerna/lamp.h" /* twice: include guards */
+int lc_header_lamp_compiles(void);
+int lc_header_lamp_compiles(void) { return 0; }
