@@ -333,6 +333,8 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
     for (int i = 0; i < depth; i++)
         lc_yaml_free(stack[i].pending_key);
     fy_parser_destroy(parser);
+    /* Turning collection off frees the collected errors (and the tokens they hold). */
+    fy_diag_set_collect_errors(fdiag, false);
     fy_diag_unref(fdiag);
     if (status != LC_OK) {
         lc_yaml_free(root);
