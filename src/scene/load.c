@@ -606,7 +606,7 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
         lc_lamp_init(&o->lamp, c->compat);
         const lc_yaml_node *lm = lc_yaml_get(map, "lamp");
         lc_path_key(p, path, "lamp");
-        if (lm)
+        if (lm && !lc_yaml_is_null(lm)) /* an empty `lamp:` is a default lamp */
             return lc_parse_lamp(c, lm, p, &o->lamp);
         if (!lc_curve_update(&o->lamp.falloff_curve, c->compat))
             return lc_fail(c, map, p, "expected a usable default falloff curve");
@@ -721,6 +721,13 @@ static char *folder_of(const char *name)
     return f;
 }
 
+/* A top-level section; an empty one (`render:` with every key commented out) is absent. */
+static const lc_yaml_node *section(const lc_yaml_node *root, const char *key)
+{
+    const lc_yaml_node *n = lc_yaml_get(root, key);
+    return lc_yaml_is_null(n) ? NULL : n;
+}
+
 static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *name,
                        lc_scene **out)
 {
@@ -737,11 +744,11 @@ static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *nam
     world_defaults(&s->world, s->compat);
     camera_defaults(&s->camera);
     lc_material_init(&s->default_material, s->compat);
-    if (!parse_render(c, lc_yaml_get(root, "render"), &s->render) ||
-        !parse_world(c, lc_yaml_get(root, "world"), &s->world) ||
-        !parse_camera(c, lc_yaml_get(root, "camera"), &s->camera) ||
-        !parse_materials(c, lc_yaml_get(root, "materials"), s) ||
-        !parse_objects(c, lc_yaml_get(root, "objects"), s, s->folder)) {
+    if (!parse_render(c, section(root, "render"), &s->render) ||
+        !parse_world(c, section(root, "world"), &s->world) ||
+        !parse_camera(c, section(root, "camera"), &s->camera) ||
+        !parse_materials(c, section(root, "materials"), s) ||
+        !parse_objects(c, section(root, "objects"), s, s->folder)) {
         lc_scene_destroy(s);
         return c->status;
     }

@@ -305,6 +305,20 @@ static void test_json(void)
     lc_scene_destroy(s);
 }
 
+static void test_empty_sections(void)
+{
+    lc_diag d;
+    lc_scene *s = load(HDR "render:\n  # nothing yet\nworld:\ncamera: ~\nmaterials:\nobjects:\n", NULL, 0, &d);
+    CHECK(s != NULL && s->object_count == 0 && s->material_count == 0 && s->render.width == 800);
+    lc_scene_destroy(s);
+    s = load(HDR "objects:\n  - {name: L, type: LAMP, lamp: ~}\n", NULL, 0, &d);
+    CHECK(s != NULL && lc_scene_find_lamp(s, "L") && lc_scene_find_lamp(s, "L")->distance == 20.0f);
+    lc_scene_destroy(s);
+    s = load(HDR "objects:\n  - {name: L, type: LAMP, lamp: 3}\n", NULL, 0, &d);
+    CHECK(s == NULL && d.line == 3 && d.column == 33);
+    CHECK_STR_CONTAINS(d.message, "expected a mapping; got 3");
+}
+
 static void test_defaults(void)
 {
     lc_diag d;
@@ -667,6 +681,7 @@ int main(void)
     test_full_scene();
     test_json();
     test_defaults();
+    test_empty_sections();
     test_bad_scenes();
     test_sets();
     test_lamp_apply_sets();
