@@ -9,6 +9,7 @@
 
 #include "accel/accel.h"
 #include "geom/mesh.h"
+#include "lucerna/render.h"
 #include "render/camera.h"
 #include "render/filter.h"
 #include "scene/scene.h"
@@ -34,11 +35,25 @@ typedef struct lc_render_state {
     lc_shade_lamp *lamps;
     const char **lamp_names;
     uint64_t triangles;
+    /* Benchmark only (bench/embree_limit.c): when set, every shadow-ray batch is reported
+     * after it was traced, with its skip face, layer mask and result bits. NULL in lc_render.
+     * May be called from several render threads at once. */
+    void (*shadow_ray_hook)(void *ctx, uint32_t count, const lc_vec3 *origins,
+                            const lc_vec3 *dirs, const float *tfar, const lc_accel_skip *skip,
+                            uint32_t layer_mask, uint32_t occluded);
+    void *shadow_ray_hook_ctx;
 } lc_render_state;
 
 /* Builds the state for `scene`. On error everything built so far is freed. */
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag);
 void lc_render_state_free(lc_render_state *state);
+
+/* lc_render with the state's shadow_ray_hook set to (hook, hook_ctx); lc_render passes NULL. */
+lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options,
+                             void (*hook)(void *, uint32_t, const lc_vec3 *, const lc_vec3 *,
+                                          const float *, const lc_accel_skip *, uint32_t, uint32_t),
+                             void *hook_ctx, lc_image **out, lc_render_stats *stats,
+                             lc_diag *diag);
 
 /* world_from_object of an object or the camera: T·R·S, R from rotation_euler or look_at. */
 lc_status lc_render_object_matrix(const float location[3], const float rotation_euler[3],

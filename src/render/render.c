@@ -117,8 +117,17 @@ static int resolve_threads(const lc_scene *scene, const lc_render_options *optio
     return n > 1024 ? 1024 : n;
 }
 
-lc_status lc_render(const lc_scene *scene, const lc_render_options *options_in, lc_image **out,
+lc_status lc_render(const lc_scene *scene, const lc_render_options *options, lc_image **out,
                     lc_render_stats *stats, lc_diag *diag)
+{
+    return lc_render_internal(scene, options, NULL, NULL, out, stats, diag);
+}
+
+lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options_in,
+                             void (*hook)(void *, uint32_t, const lc_vec3 *, const lc_vec3 *,
+                                          const float *, const lc_accel_skip *, uint32_t, uint32_t),
+                             void *hook_ctx, lc_image **out, lc_render_stats *stats,
+                             lc_diag *diag)
 {
     *out = NULL;
     lc_render_options defaults;
@@ -143,6 +152,8 @@ lc_status lc_render(const lc_scene *scene, const lc_render_options *options_in, 
     lc_status st = lc_render_state_build(&state, scene, diag);
     if (st != LC_OK)
         return st;
+    state.shadow_ray_hook = hook;
+    state.shadow_ray_hook_ctx = hook_ctx;
     double t_render = now_seconds();
 
     render_job job;

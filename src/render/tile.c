@@ -117,6 +117,7 @@ typedef struct shade_ctx {
 } shade_ctx;
 
 typedef struct occlusion_ctx {
+    const lc_render_state *state;
     const lc_accel *accel;
     lc_accel_skip skip;
     uint32_t layer_mask;
@@ -126,9 +127,13 @@ static uint32_t occluded(void *vctx, uint32_t count, const lc_vec3 *origins, con
                          const float *tfar)
 {
     const occlusion_ctx *o = vctx;
-    if (count == 1)
-        return lc_accel_occluded(o->accel, origins[0], dirs[0], tfar[0], &o->skip, o->layer_mask) ? 1u : 0u;
-    return lc_accel_occluded16(o->accel, count, origins, dirs, tfar, &o->skip, o->layer_mask);
+    uint32_t r = count == 1
+        ? (lc_accel_occluded(o->accel, origins[0], dirs[0], tfar[0], &o->skip, o->layer_mask) ? 1u : 0u)
+        : lc_accel_occluded16(o->accel, count, origins, dirs, tfar, &o->skip, o->layer_mask);
+    if (o->state->shadow_ray_hook)
+        o->state->shadow_ray_hook(o->state->shadow_ray_hook_ctx, count, origins, dirs, tfar,
+                                  &o->skip, o->layer_mask, r);
+    return r;
 }
 
 /* shadfac[3] of one lamp (`ray_shadow`): with OSA, the ray origins are the face-plane points
@@ -172,6 +177,7 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     q.origin_count = n;
 
     occlusion_ctx o;
+    o.state = state;
     o.accel = state->accel;
     o.skip.mesh = c->group->hit.mesh;
     o.skip.face = c->group->hit.face;
