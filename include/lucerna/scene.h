@@ -4,7 +4,7 @@
  * tree, and the result is validated as a whole; a scene that loads is complete and valid
  * (every default filled in, every lamp curve built). Errors go into the caller's lc_diag
  * as "file:line:column: error: key.path: expected …; got …" (lc_diag_format), where file is
- * the scene path as given, or "--set:N" for the N-th override (line 1, the column counted in
+ * the scene path as given, or "--set" with line N for the N-th override (the column counted in
  * its VALUE text). Every non-OK status from a loading function is a problem with the scene
  * or a file it references (the CLI's exit status 2): LC_ERROR_IO when the scene file
  * cannot be read, LC_ERROR_NOMEM when memory ran out, LC_ERROR_INVALID otherwise. Mesh
@@ -76,7 +76,7 @@ lc_status lc_compat_parse(const char *text, lc_compat *out);
 /* Applies "KEY=VALUE" overrides to `lamp` as if they were keys of a scene's `lamp`
  * mapping (distance=10, falloff_curve={points: [[0,1],[1,0]], handle_types: [AUTO,
  * VECTOR]}, falloff_curve.extend=HORIZONTAL), validated exactly like one; keys not named
- * keep their value in *lamp. Errors cite "--set:N". On success the curve is rebuilt; on
+ * keep their value in *lamp. Errors cite "--set:N:COL" (file "--set", line N). On success the curve is rebuilt; on
  * failure *lamp is unchanged. */
 lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const *sets,
                              int set_count, lc_diag *diag);

@@ -22,7 +22,8 @@ typedef enum lc_status {
 enum { LC_DIAG_FILE_MAX = 512, LC_DIAG_PATH_MAX = 256, LC_DIAG_MESSAGE_MAX = 1024 };
 
 /* Where and why something failed. `line` and `column` are 1-based; 0 means unknown.
- * `file` is the scene file name, or "--set:N" for the N-th --set option. */
+ * `file` is the scene file name, or "--set" for a --set option, whose 1-based position is
+ * then `line` (printed "--set:N:COL", the column counted in its VALUE). */
 typedef struct lc_diag {
     lc_status status;
     char file[LC_DIAG_FILE_MAX];

@@ -759,6 +759,20 @@ static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *nam
 /* "--set:N" names, one per option, alive until validation ends. */
 typedef char set_name[24];
 
+/* The nodes of the N-th --set value carry the file name "--set:N" and positions inside that
+ * value (line 1). The contract cites them as "--set:N:COL": file "--set", line N. */
+static lc_status cite_set_position(lc_status st, lc_diag *diag)
+{
+    int n;
+    if (st != LC_OK && diag && sscanf(diag->file, "--set:%d", &n) == 1) {
+        snprintf(diag->file, sizeof diag->file, "--set");
+        diag->line = n;
+        if (diag->column < 1)
+            diag->column = 1;
+    }
+    return st;
+}
+
 static lc_status load(const char *data, size_t size, const char *name, const char *const *sets,
                       int set_count, lc_scene **out, lc_diag *diag)
 {
@@ -781,7 +795,7 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
     }
     lc_yaml_free(root);
     free(names);
-    return st;
+    return cite_set_position(st, diag);
 }
 
 lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_for_diags,
@@ -868,7 +882,7 @@ lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const 
     }
     lc_yaml_free(root);
     free(names);
-    return st;
+    return cite_set_position(st, diag);
 }
 
 lc_compat lc_scene_compat(const lc_scene *scene)

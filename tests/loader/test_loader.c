@@ -547,45 +547,45 @@ static void test_sets(void)
     const char *sets3[] = {"render.resolution_x=320", "objects.Lamp.lamp.color=[1, -2, 0]"};
     s = load(set_scene, sets3, 2, &d);
     CHECK(s == NULL);
-    CHECK(!strcmp(d.file, "--set:2") && d.line == 1 && d.column == 5);
+    CHECK(!strcmp(d.file, "--set") && d.line == 2 && d.column == 5);
     CHECK(!strcmp(d.path, "objects[0].lamp.color[1]"));
     CHECK_STR_CONTAINS(d.message, "got -2");
     char buf[2048];
-    CHECK_STR_CONTAINS(lc_diag_format(&d, buf, sizeof buf), "--set:2:1:5: error: objects[0].lamp.color[1]: expected");
+    CHECK_STR_CONTAINS(lc_diag_format(&d, buf, sizeof buf), "--set:2:5: error: objects[0].lamp.color[1]: expected");
     const char *sets4[] = {"objects.Lamp.lamp.falloff_type=INVSQUARE"};
     s = load(set_scene, sets4, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1") && d.line == 1 && d.column == 1);
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1 && d.column == 1);
     CHECK_STR_CONTAINS(d.message, "got \"INVSQUARE\"");
     /* A created key with a typo is reported as unknown, at its --set. */
     const char *sets5[] = {"render.resolution_x=320", "render.resolutoin_y=10"};
     s = load(set_scene, sets5, 2, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:2"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 2);
     CHECK(!strcmp(d.path, "render.resolutoin_y"));
     CHECK_STR_CONTAINS(d.message, "did you mean `resolution_y`?");
     /* A missing list item is an error, as is naming one in a missing list. */
     const char *sets6[] = {"objects.Lampe.lamp.distance=1"};
     s = load(set_scene, sets6, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1") && !strcmp(d.path, "objects.Lampe"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1 && !strcmp(d.path, "objects.Lampe"));
     CHECK_STR_CONTAINS(d.message, "\"Lampe\"");
     const char *sets7[] = {"materials.Red.emit=1"};
     s = load(set_scene, sets7, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1") && !strcmp(d.path, "materials.Red"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1 && !strcmp(d.path, "materials.Red"));
     /* Syntax errors in VALUE and in the option itself. */
     const char *sets8[] = {"render.layers=[0, 1"};
     s = load(set_scene, sets8, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1") && d.line >= 1);
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1);
     CHECK_STR_CONTAINS(d.message, "valid YAML");
     const char *sets9[] = {"render.seed"};
     s = load(set_scene, sets9, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1);
     CHECK_STR_CONTAINS(d.message, "KEY=VALUE");
     const char *sets10[] = {"render.seed.x=1"};
     s = load(HDR "render: {seed: 3}\n", sets10, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1);
     /* An empty value is a null. */
     const char *sets11[] = {"render.seed="};
     s = load(set_scene, sets11, 1, &d);
-    CHECK(s == NULL && !strcmp(d.file, "--set:1"));
+    CHECK(s == NULL && !strcmp(d.file, "--set") && d.line == 1);
     CHECK_STR_CONTAINS(d.message, "got null");
     /* --set onto an empty file can supply everything. */
     const char *sets12[] = {"format=lucerna/1", "render.resolution_percentage=10"};
@@ -615,7 +615,7 @@ static void test_lamp_apply_sets(void)
     const char *b[] = {"energy=3", "distance=-1"};
     lc_diag_init(&d);
     CHECK(lc_lamp_apply_sets(&lamp, LC_COMPAT_249, b, 2, &d) == LC_ERROR_INVALID);
-    CHECK(!strcmp(d.file, "--set:2") && d.line == 1 && d.column == 1 && !strcmp(d.path, "distance"));
+    CHECK(!strcmp(d.file, "--set") && d.line == 2 && d.column == 1 && !strcmp(d.path, "distance"));
     CHECK_STR_CONTAINS(d.message, "> 0");
     CHECK(memcmp(&before, &lamp, sizeof lamp) == 0); /* unchanged on failure */
 
@@ -634,7 +634,7 @@ static void test_lamp_apply_sets(void)
     const char *f[] = {"falloff_curve={points: [[0, 1], [1, 0]], handle_types: [AUTO, X]}"};
     lc_diag_init(&d);
     CHECK(lc_lamp_apply_sets(&lamp, LC_COMPAT_279, f, 1, &d) == LC_ERROR_INVALID);
-    CHECK(!strcmp(d.file, "--set:1") && d.column == 49);
+    CHECK(!strcmp(d.file, "--set") && d.line == 1 && d.column == 49);
     CHECK(!strcmp(d.path, "falloff_curve.handle_types[1]"));
     CHECK(lc_lamp_apply_sets(&lamp, LC_COMPAT_279, NULL, 0, NULL) == LC_OK);
 
