@@ -255,6 +255,11 @@ lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
     aiReleaseImport(scene);
     free(b.remap);
     free(b.table);
+    if (st == LC_OK && b.mesh.face_count == 0)
+        /* assimp reads any text as an OBJ: a file without a single face is no mesh to render
+         * (points and lines are dropped), more likely a wrong or damaged file. */
+        st = lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                         "cannot import mesh file \"%s\": it contains no faces", path);
     if (st != LC_OK) {
         lc_mesh_free(&b.mesh);
         return st;

@@ -166,16 +166,14 @@ static void test_errors_and_empty(void)
     const char *p = write_text("junk.xyz", "this is not a mesh\n");
     CHECK(import(p, &m, &d) == LC_ERROR_INVALID);
     CHECK_STR_CONTAINS(d.message, "junk.xyz");
-    /* an OBJ with vertices but no faces: an empty mesh */
+    /* text that is no mesh at all, under a mesh extension: an error, not an empty mesh */
+    p = write_text("garbage.obj", "this is not a mesh\nat all\n");
+    CHECK(import(p, &m, &d) == LC_ERROR_INVALID);
+    CHECK_STR_CONTAINS(d.message, "no faces");
+    /* an OBJ with vertices but no faces: nothing to render, an error too */
     p = write_text("points.obj", "v 0 0 0\nv 1 0 0\n");
-    lc_status st = import(p, &m, &d);
-    CHECK(st == LC_OK);
-    CHECK(m.face_count == 0);
-    lc_mat4 id = lc_mat4_identity();
-    if (st == LC_OK) {
-        CHECK(lc_mesh_finalize(&m, &id, true, &d) == LC_OK);
-        lc_mesh_free(&m);
-    }
+    CHECK(import(p, &m, &d) == LC_ERROR_INVALID);
+    CHECK_STR_CONTAINS(d.message, "no faces");
 }
 
 int main(void)
