@@ -1,0 +1,1 @@
+lc_test(shadows analytic/test_shadows.c analytic lc_render)
