@@ -26,6 +26,8 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+# cairo draws `lucerna falloff --plot` (SVG and PNG); only the command links it.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # One static library per layer (src/<module>/CMakeLists.txt); dependencies point downward
 # only, so lucerna_lamp (core + qmc + lamp) links against libc and libm alone.
@@ -65,7 +67,12 @@ add_executable(lucerna_cli ${LC_CLI_SRC})
 set_target_properties(lucerna_cli PROPERTIES OUTPUT_NAME lucerna)
 target_compile_options(lucerna_cli PRIVATE ${LC_WARNINGS})
 target_compile_definitions(lucerna_cli PRIVATE LC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lucerna_cli PRIVATE lucerna)
+target_link_libraries(lucerna_cli PRIVATE lucerna PkgConfig::CAIRO)
 
 enable_testing()
 add_subdirectory(tests)
+
+option(LC_BENCH "Build the benchmark's raw-Embree limit (bench/, make bench)" OFF)
+if(LC_BENCH)
+  add_subdirectory(bench)
+endif()
