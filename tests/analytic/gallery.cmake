@@ -1,0 +1,1 @@
+lc_test(gallery analytic/test_gallery.c analytic lc_render)
