@@ -140,6 +140,7 @@ typedef struct scene_model {
     int square_casts;    /* the square occludes for these lamps */
     int floor_receives;  /* material use_shadows of the floor */
     int square_dark;     /* the lamps do not light the square (Layer lamp, other layer) */
+    int no_square;       /* the scene has only the floor */
     double world_amb[3];
 } scene_model;
 
@@ -171,7 +172,7 @@ static int expect_at(const scene_model *m, double u, double v, pixel_expect *out
 {
     double p[2];
     world_xy(u, v, p);
-    int surf = in_square(p[0], p[1]);
+    int surf = m->no_square ? 0 : in_square(p[0], p[1]);
     if (surf < 0)
         return -1;
     memset(out, 0, sizeof *out);
@@ -565,11 +566,336 @@ static void test_restrictions(void)
     }
 }
 
+/* ---- 5. no self-shadow acne: a smooth UV sphere, a grid of coplanar quads ---- */
+
+enum { SW = 96, SH = 72 };
+
+static const char sphere_scene[] =
+    "format: lucerna/1\n"
+    "render: {resolution_x: 96, resolution_y: 72, resolution_percentage: 100,\n"
+    "         use_antialiasing: false, color_management: NONE}\n"
+    "world: {horizon_color: [0, 0, 0], ambient_color: [0, 0, 0]}\n"
+    "camera: {type: PERSP, lens: 60, location: [0.5, -6, 3], look_at: [0, 0, 1]}\n"
+    "materials:\n"
+    "  - {name: m, diffuse_color: [0.8, 0.8, 0.8], specular_intensity: 0}\n"
+    "objects:\n"
+    "  - {name: Floor, type: MESH, material: m, mesh: {primitive: PLANE, radius: 10}}\n"
+    "  - {name: Ball, type: MESH, material: m, use_smooth: true, location: [0, 0, 1],\n"
+    "     mesh: {primitive: UV_SPHERE}}\n"
+    "  - {name: Lamp, type: LAMP, location: [3, -2, 4],\n"
+    "     lamp: {energy: 1, distance: 10, shadow_method: RAY_SHADOW, shadow_ray_samples: 1}}\n";
+
+static void v3_normalize(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int c = 0; c < 3; c++)
+        v[c] /= l;
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+/* Marks the pixels whose view ray meets the ideal unit sphere at (0, 0, 1) well inside its
+ * outline (closest approach < 0.9) at a point where the sphere's normal has N·L > 0.3. */
+static int sphere_lit_side(unsigned char lit[SH][SW])
+{
+    const double eye[3] = {0.5, -6, 3}, target[3] = {0, 0, 1}, lamp[3] = {3, -2, 4};
+    /* look_at: −Z local toward the target, +Y local in the plane of it and world +Z. */
+    double d[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
+    v3_normalize(d);
+    double up[3] = {-d[2] * d[0], -d[2] * d[1], 1 - d[2] * d[2]};
+    v3_normalize(up);
+    double zl[3] = {-d[0], -d[1], -d[2]};
+    double xl[3] = {up[1] * zl[2] - up[2] * zl[1], up[2] * zl[0] - up[0] * zl[2],
+                    up[0] * zl[1] - up[1] * zl[0]};
+    double f = 60.0 * SW / 32.0; /* lens · viewfac / sensor_width, in pixels */
+    int count = 0;
+    for (int y = 0; y < SH; y++)
+        for (int x = 0; x < SW; x++) {
+            lit[y][x] = 0;
+            double cx = (x + 0.5 - SW / 2.0) / f, cy = (SH / 2.0 - y - 0.5) / f, dir[3];
+            for (int c = 0; c < 3; c++)
+                dir[c] = cx * xl[c] + cy * up[c] + d[c];
+            v3_normalize(dir);
+            double oc[3] = {-eye[0], -eye[1], 1 - eye[2]};
+            double tca = oc[0] * dir[0] + oc[1] * dir[1] + oc[2] * dir[2];
+            double b2 = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - tca * tca;
+            if (b2 >= 0.81)
+                continue;
+            double t = tca - sqrt(1 - b2), pt[3], l[3];
+            for (int c = 0; c < 3; c++)
+                pt[c] = eye[c] + t * dir[c], l[c] = lamp[c] - pt[c];
+            v3_normalize(l);
+            double nl = pt[0] * l[0] + pt[1] * l[1] + (pt[2] - 1) * l[2];
+            if (nl > 0.3)
+                lit[y][x] = 1, count++;
+        }
+    return count;
+}
+
+static void test_sphere_acne(void)
+{
+    static unsigned char lit[SH][SW];
+    int n = sphere_lit_side(lit);
+    CHECK(n > 800);
+    lc_image *img = render("sphere", sphere_scene, NULL, 0, NULL, NULL);
+    if (img) {
+        CHECK(lc_render_image_width(img) == SW && lc_render_image_height(img) == SH);
+        const float *px = lc_render_image_pixels(img);
+        int dark = 0, tested = 0;
+        for (int y = 1; y < SH - 1; y++)
+            for (int x = 1; x < SW - 1; x++) {
+                if (!lit[y][x])
+                    continue;
+                float nb[8];
+                int k = 0;
+                for (int j = -1; j <= 1; j++)
+                    for (int i = -1; i <= 1; i++)
+                        if ((i || j) && lit[y + j][x + i])
+                            nb[k++] = px[4 * ((y + j) * SW + x + i)];
+                if (k < 3)
+                    continue;
+                qsort(nb, (size_t)k, sizeof nb[0], cmp_float);
+                float med = k % 2 ? nb[k / 2] : 0.5f * (nb[k / 2 - 1] + nb[k / 2]);
+                float v = px[4 * (y * SW + x)];
+                tested++;
+                if (!(v > 0 && v >= 0.5f * med)) {
+                    if (dark++ < 5)
+                        fprintf(stderr, "sphere: pixel (%d, %d) = %g, neighbours' median %g\n", x,
+                                y, (double)v, (double)med);
+                }
+            }
+        CHECK(tested > 700);
+        CHECK(dark == 0);
+        lc_render_image_destroy(img);
+    }
+    /* Without the terminator correction the shadow changes nothing on the lit side: the same
+     * bits as a render without the shadow (a ray leaving a convex mesh hits nothing). */
+    const char *s1[] = {"materials.m.use_ray_shadow_bias=false"};
+    const char *s2[] = {"materials.m.use_ray_shadow_bias=false",
+                        "objects.Lamp.lamp.shadow_method=NOSHADOW"};
+    lc_image *a = render("sphere no bias", sphere_scene, s1, 1, NULL, NULL);
+    lc_image *b = render("sphere no shadow", sphere_scene, s2, 2, NULL, NULL);
+    if (a && b) {
+        const float *pa = lc_render_image_pixels(a), *pb = lc_render_image_pixels(b);
+        int differ = 0;
+        for (int y = 0; y < SH; y++)
+            for (int x = 0; x < SW; x++)
+                if (lit[y][x] && memcmp(pa + 4 * (y * SW + x), pb + 4 * (y * SW + x), 12) != 0) {
+                    if (differ++ < 5)
+                        fprintf(stderr, "sphere no bias: pixel (%d, %d) = %g, unshadowed %g\n",
+                                x, y, (double)pa[4 * (y * SW + x)], (double)pb[4 * (y * SW + x)]);
+                }
+        CHECK(differ == 0);
+    }
+    lc_render_image_destroy(a);
+    lc_render_image_destroy(b);
+}
+
+/* A 20 × 20 GRID of coplanar quads (0.5 BU), shifted by half a pixel so that its edges and
+ * diagonals run through pixel centres, under a hard-shadow lamp and no occluder. */
+static void grid_scene(char *buf, size_t size, const double lamp[3])
+{
+    snprintf(buf, size,
+             "format: lucerna/1\n"
+             "render: {resolution_x: 64, resolution_y: 48, resolution_percentage: 100,\n"
+             "         use_antialiasing: false, color_management: NONE}\n"
+             "world: {horizon_color: [0, 0, 0], ambient_color: [0, 0, 0]}\n"
+             "camera: {type: ORTHO, ortho_scale: 8, location: [0, 0, 10], rotation_euler: [0, 0, 0]}\n"
+             "materials:\n"
+             "  - {name: mf, diffuse_color: [1, 0.5, 0.25], diffuse_intensity: 0.8,\n"
+             "     specular_intensity: 0, ambient: 0.5}\n"
+             "objects:\n"
+             "  - {name: Floor, type: MESH, material: mf, location: [0.0625, 0.0625, 0],\n"
+             "     mesh: {primitive: GRID, x_subdivisions: 21, y_subdivisions: 21, radius: 5}}\n"
+             "  - {name: Lamp, type: LAMP, location: [%.9g, %.9g, %.9g],\n"
+             "     lamp: {energy: 1.3, color: [1, 0.9, 0.8], distance: 6, shadow_method: RAY_SHADOW,\n"
+             "            shadow_ray_samples: 1}}\n",
+             lamp[0], lamp[1], lamp[2]);
+}
+
+static int images_identical(const lc_image *a, const lc_image *b, const char *label)
+{
+    int w = lc_render_image_width(a), h = lc_render_image_height(a), differ = 0;
+    const float *pa = lc_render_image_pixels(a), *pb = lc_render_image_pixels(b);
+    for (int i = 0; i < w * h; i++)
+        if (memcmp(pa + 4 * i, pb + 4 * i, 16) != 0 && differ++ < 5)
+            fprintf(stderr, "%s: pixel (%d, %d) = %.9g, without the shadow %.9g\n", label, i % w,
+                    i / w, (double)pa[4 * i], (double)pb[4 * i]);
+    return differ == 0;
+}
+
+static void test_grid_acne(void)
+{
+    static const double lamps[2][3] = {{0.9, -0.6, 4}, {2.3, 1.4, 0.15}}; /* high; grazing */
+    static char text[4096];
+    for (int k = 0; k < 2; k++) {
+        grid_scene(text, sizeof text, lamps[k]);
+        scene_model m = default_model();
+        m.no_square = 1;
+        m.square_casts = 0;
+        memcpy(m.lamp[0].pos, lamps[k], sizeof m.lamp[0].pos);
+        char label[64];
+        snprintf(label, sizeof label, "grid, lamp %d", k);
+        lc_render_stats st;
+        lc_render_stats_init(&st);
+        lc_image *img = render(label, text, NULL, 0, &st, NULL);
+        if (img) {
+            compare_counts cc = compare_image(label, lc_render_image_pixels(img), &m);
+            CHECK(cc.compared == W * H && cc.lit_floor == W * H);
+            CHECK(st.triangles == 800);
+            CHECK(st.shadow_rays == (uint64_t)W * H);
+        }
+        lc_render_stats_free(&st);
+        const char *noshadow[] = {"objects.Lamp.lamp.shadow_method=NOSHADOW"};
+        lc_image *ref = render(label, text, noshadow, 1, NULL, NULL);
+        if (img && ref)
+            CHECK(images_identical(img, ref, label));
+        lc_render_image_destroy(img);
+        lc_render_image_destroy(ref);
+        /* With OSA: bit for bit the OSA render without the shadow. */
+        static const char *const osa[2] = {"render.antialiasing_samples=8",
+                                           "render.antialiasing_samples=16"};
+        for (int o = 0; o < 2; o++) {
+            const char *s1[] = {"render.use_antialiasing=true", osa[o]};
+            const char *s2[] = {"render.use_antialiasing=true", osa[o], noshadow[0]};
+            snprintf(label, sizeof label, "grid, lamp %d, %s", k, osa[o]);
+            lc_image *a = render(label, text, s1, 2, NULL, NULL);
+            lc_image *b = render(label, text, s2, 3, NULL, NULL);
+            if (a && b)
+                CHECK(images_identical(a, b, label));
+            lc_render_image_destroy(a);
+            lc_render_image_destroy(b);
+        }
+    }
+}
+
+/* ---- 6. OSA anti-aliases a hard shadow edge through the jittered ray origins ---- */
+
+/* BI's OSA 8 jitter (bi-lamp-model.md §8), x right, y up, from the pixel centre, and the
+ * order in which ray_shadow_jittered_coords visits covered samples. */
+static const double jit8[8][2] = {{0.476616, -0.481442}, {-0.155739, -0.352803},
+    {0.219323, -0.238488}, {-0.393299, -0.110962}, {-0.024709, 0.013899},
+    {0.336000, 0.147440}, {-0.272843, 0.269931}, {0.095888, 0.388695}};
+static const int order8[8] = {0, 1, 5, 6, 2, 3, 4, 7};
+
+/* The light fraction and ray count of pixel (x, y) with all 8 samples on the floor: origins
+ * on the floor under the sub-samples, one ray each to the lamp; Adaptive QMC stops after
+ * n > 8/3 rays when all so far agree. −1 if a sample is on or near the square or a shadow
+ * edge, or the samples straddle the floor quad's diagonal y = x: its two triangles are
+ * shaded apart, as BI's zbuffer gives the second half of a quad its own face index. */
+static int osa_fraction(int x, int y, int adaptive, double *frac, int *rays)
+{
+    const double lamp[3] = {0.9, -0.6, 4};
+    int b[8], above = 0;
+    for (int k = 0; k < 8; k++) {
+        int s = order8[k];
+        double p[2];
+        world_xy(x + 0.5 + jit8[s][0], y + 0.5 - jit8[s][1], p);
+        if (in_square(p[0], p[1]) != 0 || fabs(p[1] - p[0]) < EDGE)
+            return -1;
+        above += p[1] > p[0];
+        b[k] = blocked(p, lamp);
+        if (b[k] < 0)
+            return -1;
+    }
+    if (above != 0 && above != 8)
+        return -1;
+    int fac = 0, n = 0;
+    while (n < 8) {
+        fac += b[n++];
+        if (adaptive && n > 8 / 3 && (fac == n || fac == 0))
+            break;
+    }
+    *frac = 1.0 - (double)fac / n;
+    *rays = n;
+    return 0;
+}
+
+static void test_osa_edge(void)
+{
+    static const char *const methods[2] = {"CONSTANT_QMC", "ADAPTIVE_QMC"};
+    /* Across the shadow's top edge (y = 1.8286, image row 9.371: three of pixel row 9's
+     * samples lie above it, including the third visited), floor only. */
+    static const int region[4] = {23, 8, 41, 11};
+    for (int k = 0; k < 2; k++) {
+        char set[96];
+        snprintf(set, sizeof set, "objects.Lamp.lamp.shadow_ray_sample_method=%s", methods[k]);
+        const char *s1[] = {"render.use_antialiasing=true", "render.antialiasing_samples=8",
+                            "render.pixel_filter_type=BOX", set};
+        const char *s2[] = {s1[0], s1[1], s1[2], set, "objects.Lamp.lamp.shadow_method=NOSHADOW"};
+        lc_image *a = render(methods[k], base_scene, s1, 4, NULL, NULL);
+        lc_image *b = render(methods[k], base_scene, s2, 5, NULL, NULL);
+        if (a && b) {
+            const float *pa = lc_render_image_pixels(a), *pb = lc_render_image_pixels(b);
+            int tested = 0, partial = 0, bad = 0;
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    double f;
+                    int n;
+                    if (osa_fraction(x, y, k, &f, &n) < 0)
+                        continue;
+                    tested++;
+                    double got = pa[4 * (y * W + x)] / pb[4 * (y * W + x)];
+                    if (f > 0 && f < 1) {
+                        partial++;
+                        if (!(got > 0 && got < 1))
+                            bad++;
+                    }
+                    if (fabs(got - f) > 1e-5 && bad++ < 5)
+                        fprintf(stderr, "OSA %s: pixel (%d, %d) light fraction %.7f, expected %g\n",
+                                methods[k], x, y, got, f);
+                }
+            fprintf(stderr, "OSA %s: %d pixels, %d along the edge\n", methods[k], tested, partial);
+            CHECK(tested > 2000);
+            CHECK(partial > 40);
+            CHECK(bad == 0);
+        }
+        lc_render_image_destroy(a);
+        lc_render_image_destroy(b);
+
+        /* The ray count over a region along the edge. */
+        lc_render_stats st;
+        lc_render_stats_init(&st);
+        lc_image *r = render(methods[k], base_scene, s1, 4, &st, region);
+        if (r) {
+            uint64_t want = 0;
+            int ok = 1;
+            for (int y = region[1]; y < region[3]; y++)
+                for (int x = region[0]; x < region[2]; x++) {
+                    double f;
+                    int n;
+                    if (osa_fraction(x, y, k, &f, &n) < 0)
+                        ok = 0;
+                    want += (uint64_t)n;
+                }
+            uint64_t points = (uint64_t)(region[2] - region[0]) * (uint64_t)(region[3] - region[1]);
+            fprintf(stderr, "OSA %s region: %llu shading points, %llu shadow rays (expected %llu)\n",
+                    methods[k], (unsigned long long)st.shading_points,
+                    (unsigned long long)st.shadow_rays, (unsigned long long)want);
+            CHECK(ok);
+            CHECK(st.shading_points == points);
+            CHECK(st.shadow_rays == want);
+            CHECK(st.shadow_rays > st.shading_points);
+            /* Rows 8 and 10 stop after 3 rays (Adaptive), row 9 traces all 8. */
+            CHECK(st.shadow_rays == (k ? 18u * (3 + 8 + 3) : 18u * 3 * 8));
+        }
+        lc_render_image_destroy(r);
+        lc_render_stats_free(&st);
+    }
+}
+
 int main(void)
 {
     test_hard();
     test_soft();
     test_only_shadow();
     test_restrictions();
+    test_sphere_acne();
+    test_grid_acne();
+    test_osa_edge();
     return lc_check_finish();
 }
