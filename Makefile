@@ -25,3 +25,8 @@ setup:
 
 clean:
 	rm -rf build build-asan
+
+# Re-renders the Lamp page's figures from examples/ into docs/gallery/ (needs ImageMagick).
+.PHONY: gallery
+gallery: all
+	scripts/gallery.sh build/lucerna
