@@ -337,7 +337,9 @@ static double disc_visible(const double p[2], const double lamp[3], double R)
         v[c] /= len;
     /* Any orthonormal pair across v: the disc is rotationally symmetric. */
     double f = sqrt(v[0] * v[0] + v[1] * v[1]);
-    double ru[3] = {v[1] / f, -v[0] / f, 0};
+    double ru[3] = {1, 0, 0};
+    if (f > 1e-12)
+        ru[0] = v[1] / f, ru[1] = -v[0] / f;
     double rv[3] = {v[1] * ru[2] - v[2] * ru[1], v[2] * ru[0] - v[0] * ru[2],
                     v[0] * ru[1] - v[1] * ru[0]};
     long total = 0, seen = 0;
