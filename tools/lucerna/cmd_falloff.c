@@ -177,10 +177,17 @@ static bool parse_variant(const char *arg, falloff_variant *v)
         t = trim(t);
         if (!t[0])
             continue;
-        if (!strchr(t, '=')) {
+        char *eq = strchr(t, '=');
+        if (!eq) {
             lc_cli_usage_error("falloff", "--variant \"%s\": expected KEY=VALUE; got \"%s\"", v->label, t);
             return false;
         }
+        /* "KEY = VALUE" becomes "KEY=VALUE" in place: the key ends before the spaces. */
+        *eq = '\0';
+        char *key_end = t + strlen(trim(t));
+        char *value = trim(eq + 1);
+        *key_end = '=';
+        memmove(key_end + 1, value, strlen(value) + 1);
         if (v->set_count == MAX_VARIANT_SETS) {
             lc_cli_usage_error("falloff", "--variant \"%s\": at most %d KEY=VALUE", v->label, MAX_VARIANT_SETS);
             return false;
