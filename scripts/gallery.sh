@@ -45,7 +45,8 @@ sheet() {
     shift 2
   done
   montage "${args[@]}" -tile "${cols}x" -geometry +3+3 -background '#1b1b1f' -fill '#e8e8e8' \
-    -font DejaVu-Sans -pointsize 13 -define png:compression-level=9 "$out/$name.png"
+    -font DejaVu-Sans -pointsize 13 -define png:compression-level=9 \
+    -define png:exclude-chunk=date,time "$out/$name.png"
   echo "docs/gallery/$name.png"
 }
 
