@@ -8,3 +8,7 @@ target_link_libraries(test_plot PRIVATE PkgConfig::CAIRO)
 add_test(NAME cli_plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh)
 set_tests_properties(cli_plot PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LC_SOURCE_DIR=${PROJECT_SOURCE_DIR};LC_CLI=$<TARGET_FILE:lucerna_cli>")
+
+# Under -DLC_SANITIZE=ON: fontconfig's configuration lives until process exit.
+set_property(TEST plot cli_plot APPEND PROPERTY ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/cli/plot-lsan.supp")

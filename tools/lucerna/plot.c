@@ -325,6 +325,8 @@ static void plot_draw(cairo_t *cr, const lc_plot *plot)
     for (int c = 0; c < plot->curve_count; c++) {
         plot_rgb(cr, plot->curves[c].color);
         plot_dash(cr, plot->curves[c].dashed, s);
+        /* Butt caps keep the gaps of a dashed curve open. */
+        cairo_set_line_cap(cr, plot->curves[c].dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
         plot_curve_path(cr, &a, &plot->curves[c]);
         cairo_stroke(cr);
     }
@@ -593,5 +595,8 @@ lc_status lc_plot_write(const lc_plot *plot, const char *path, lc_diag *diag)
     }
     cairo_surface_destroy(surface);
     free(svg.data);
+    /* No cairo object is left: drop cairo's font caches (and the fontconfig patterns they
+     * hold), so a leak checker sees a clean exit. */
+    cairo_debug_reset_static_data();
     return status;
 }
