@@ -29,9 +29,10 @@ static const char falloff_help[] =
     "                      a scene path (--set objects.Lamp.lamp.distance=10)\n"
     "  --at R,R,...        these distances (Blender units, >= 0)\n"
     "  --from A --to B --steps N   N >= 2 distances A + i(B - A)/(N - 1)\n"
-    "  --variant 'LABEL: KEY=VALUE; ...'   one more curve per lamp: the lamp with these lamp\n"
-    "                      keys set (even with a scene: --variant 'short: distance=5'),\n"
-    "                      named LABEL; repeatable. Without --variant each lamp is one curve.\n"
+    "  --variant 'LABEL: KEY=VALUE; ...'   a curve per lamp: the lamp with these lamp keys\n"
+    "                      set (even with a scene: --variant 'short: distance=5'), named\n"
+    "                      LABEL; repeatable ('base:' is the lamp as it is). Without\n"
+    "                      --variant each lamp is one curve.\n"
     "  --preset light-decays   the manual's \"Light decays\" graph for the lamp of Dist D:\n"
     "                      (a) Inverse Linear, (b) Lin/Quad with Linear 0 and Quad 1,\n"
     "                      (c) both 0.5, (d) both 0, each also with Sphere (dashed);\n"
@@ -42,7 +43,8 @@ static const char falloff_help[] =
     "                      200 to 8192 each\n"
     "  --title TEXT        the plot's title\n"
     "\n"
-    "Exit status: 0 success, 1 the plot could not be written, 2 a bad command line or scene.\n";
+    "Exit status: 0 success, 1 the output or the plot could not be written, 2 a bad command\n"
+    "line or scene.\n";
 
 enum {
     MAX_SETS = 256,
