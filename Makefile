@@ -3,7 +3,7 @@
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all test asan clean setup
+.PHONY: all test asan clean setup bench
 
 all: build/Makefile
 	cmake --build build -j $(JOBS)
@@ -20,11 +20,18 @@ asan:
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
+# The benchmark (docs/performance.md): a Release build with the raw-Embree limit, then the
+# runner; needs POV-Ray 3.7 (apt-get install povray). Not part of `make test`.
+bench:
+	cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DLC_BENCH=ON $(CMAKE_FLAGS)
+	cmake --build build-bench --target lucerna_cli embree_limit -j 2
+	python3 bench/run.py --build build-bench $(BENCH_FLAGS)
+
 setup:
 	scripts/setup.sh
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-bench
 
 # Re-renders the Lamp page's figures from examples/ into docs/gallery/ (needs ImageMagick).
 .PHONY: gallery

@@ -30,6 +30,11 @@ SHADOWS = {
             "objects.Lamp.lamp.shadow_ray_sample_method=CONSTANT_QMC"],
     "a16": ["objects.Lamp.lamp.shadow_ray_samples=16",
             "objects.Lamp.lamp.shadow_ray_sample_method=ADAPTIVE_QMC"],
+    # not timed against anything: Halton with the exit rule off (all 256 rays), the floor of
+    # the error metric (Halton against Hammersley points at 256 rays)
+    "a16t0": ["objects.Lamp.lamp.shadow_ray_samples=16",
+              "objects.Lamp.lamp.shadow_ray_sample_method=ADAPTIVE_QMC",
+              "objects.Lamp.lamp.shadow_adaptive_threshold=0"],
 }
 OSA = {"osa0": ["render.use_antialiasing=false"], "osa8": ["render.antialiasing_samples=8"]}
 POV_LIGHT = {"hard": 0, "c16": 1, "a16": 2}
@@ -181,7 +186,7 @@ def main():
     images = {}
     for sh, shs in SHADOWS.items():
         for osa, osas in OSA.items():
-            for th in (1, 2):
+            for th in ((2,) if sh == "a16t0" else (1, 2)):
                 name = "spheres-%s-%s" % (sh, osa)
                 img = os.path.join(args.out, "lucerna-%s-%s.pfm" % (sh, osa))
                 cmd = [lucerna, "render", SPHERES, "-o", img, "--threads", str(th), "--stats", "-"] + sets_args(shs + osas)
@@ -267,6 +272,8 @@ def main():
         _, _, ref = read_pfm(images[("c16", osa)])
         _, _, ada = read_pfm(images[("a16", osa)])
         errors[("lucerna", osa)] = mean_abs_error(ada, ref)
+        _, _, t0 = read_pfm(images[("a16t0", osa)])
+        errors[("lucerna-halton256", osa)] = mean_abs_error(t0, ref)
         if ("pov", "c16", osa) in images and os.path.exists(images[("pov", "c16", osa)]):
             _, _, pref = read_ppm16(images[("pov", "c16", osa)])
             _, _, pada = read_ppm16(images[("pov", "a16", osa)])
@@ -312,6 +319,9 @@ def table(results, errors):
                     % (whole / lim["rays_per_s"], phase / lim["rays_per_s"], whole / 1e6, phase / 1e6,
                        lim["rays_per_s"] / 1e6, lim1["rays_per_s"] / 1e6 if lim1 else float("nan")),
                     ">= 0.60", whole / lim["rays_per_s"] >= 0.6)
+                cpu_ratio = lim["cpu"] / luc["cpu"]
+                row("c16 %s %dt: same, by CPU time (limit CPU / render CPU)" % (osa, th),
+                    "%.2f (%.2f s / %.2f s)" % (cpu_ratio, lim["cpu"], luc["cpu"]), ">= 0.60", None)
     for osa in OSA:
         luc = find("spheres-a16-%s" % osa, "lucerna", 2)
         pov = find("spheres-a16-%s" % osa, "povray", 2)
@@ -320,7 +330,11 @@ def table(results, errors):
             row("a16 %s 2t: Lucerna Adaptive QMC vs POV adaptive 1" % osa,
                 "wall %.2f s vs %.2f s; mean |err| vs 256 rays %.5f vs %.5f" % (luc["wall"], pov["wall"], el, ep),
                 "faster and lower error", luc["wall"] < pov["wall"] and el < ep)
-    for sh in SHADOWS:
+            eh = errors.get(("lucerna-halton256", osa))
+            if eh is not None:
+                row("a16 %s: Lucerna Halton 256 rays (threshold 0) vs Constant 256" % osa,
+                    "mean |err| %.5f (the metric's floor for Lucerna)" % eh, "-", None)
+    for sh in ("hard", "c16", "a16"):
         for osa in OSA:
             a, b = find("spheres-%s-%s" % (sh, osa), "lucerna", 1), find("spheres-%s-%s" % (sh, osa), "lucerna", 2)
             if a and b:
