@@ -153,6 +153,85 @@ static bool is_str_tag(struct fy_token *tag)
                  (len == 21 && !memcmp(t, "tag:yaml.org,2002:str", 21)));
 }
 
+static bool is_break(char c)
+{
+    return c == '\n' || c == '\r';
+}
+
+static bool is_blank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/* libfyaml 0.7.12 garbles single-quoted scalars with '' escapes ('a''''b' reads as "a'''",
+ * a continuation line starting with '' folds to a line feed), leaks its chunk buffer on a
+ * long run of them (found by fuzz_scene; tests/fuzz/regressions/scene/) and reads "\r\n" as
+ * two breaks. So the loader folds single-quoted scalars itself from the source between the
+ * quotes, as YAML 1.2 §7.3.2 says: '' is one quote; a line break with the blanks around it
+ * folds to a space, or to n line feeds when n empty lines follow; the first line keeps its
+ * leading blanks and the last its trailing ones. `out` holds `len` bytes (the text never
+ * grows); returns the text length. */
+static size_t fold_single_quoted(const char *raw, size_t len, char *out)
+{
+    size_t o = 0, i = 0, empties = 0;
+    bool first = true;
+    for (;;) {
+        size_t end = i;
+        while (end < len && !is_break(raw[end]))
+            end++;
+        bool last = end == len;
+        size_t s = i, e = end;
+        if (!first)
+            while (s < e && is_blank(raw[s]))
+                s++;
+        if (!last)
+            while (e > s && is_blank(raw[e - 1]))
+                e--;
+        if (!first && !last && s == e) {
+            empties++;
+        } else {
+            if (!first) {
+                if (empties) {
+                    memset(out + o, '\n', empties);
+                    o += empties;
+                } else {
+                    out[o++] = ' ';
+                }
+                empties = 0;
+            }
+            for (size_t k = s; k < e; k++) {
+                out[o++] = raw[k];
+                if (raw[k] == '\'' && k + 1 < e && raw[k + 1] == '\'')
+                    k++;
+            }
+        }
+        if (last)
+            return o;
+        i = end + (raw[end] == '\r' && end + 1 < len && raw[end + 1] == '\n' ? 2 : 1);
+        first = false;
+    }
+}
+
+/* A single-quoted scalar from the source (fold_single_quoted); NULL if out of memory, or if
+ * libfyaml's marks do not delimit it inside `data` (then *fallback is set). */
+static lc_yaml_node *single_quoted_scalar(const char *data, size_t size, struct fy_token *tok,
+                                          const char *file, int line, int column,
+                                          bool *fallback)
+{
+    const struct fy_mark *sm = fy_token_start_mark(tok), *em = fy_token_end_mark(tok);
+    *fallback = !sm || !em || sm->input_pos > em->input_pos || em->input_pos > size;
+    if (*fallback)
+        return NULL;
+    size_t len = em->input_pos - sm->input_pos;
+    char *text = malloc(len ? len : 1);
+    if (!text)
+        return NULL;
+    lc_yaml_node *n = new_scalar_n(text, fold_single_quoted(data + sm->input_pos, len, text),
+                                   file, line, column);
+    free(text);
+    return n;
+}
+
 /* Rejects what no scene needs and libfyaml 0.7 mishandles: control bytes, invalid UTF-8
  * (a directive followed by a stray byte makes its scanner loop forever) and directives. */
 static lc_status prescan(const unsigned char *p, size_t size, const char *file, lc_diag *diag)
@@ -241,9 +320,17 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
                                  "expected a value; got an alias (aliases are not supported)");
             break;
         case FYET_SCALAR: {
-            size_t len = 0;
-            const char *text = e->scalar.value ? fy_token_get_text(e->scalar.value, &len) : "";
-            node = new_scalar_n(text ? text : "", text ? len : 0, file, line, column);
+            bool fallback = true;
+            if (e->scalar.value &&
+                fy_scalar_token_get_style(e->scalar.value) == FYSS_SINGLE_QUOTED)
+                node = single_quoted_scalar(data, size, e->scalar.value, file, line, column,
+                                            &fallback);
+            if (fallback) {
+                size_t len = 0;
+                const char *text =
+                    e->scalar.value ? fy_token_get_text(e->scalar.value, &len) : "";
+                node = new_scalar_n(text ? text : "", text ? len : 0, file, line, column);
+            }
             if (node)
                 node->plain = e->scalar.value &&
                               fy_scalar_token_get_style(e->scalar.value) == FYSS_PLAIN &&

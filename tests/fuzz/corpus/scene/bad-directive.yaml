@@ -1,0 +1,3 @@
+%YAML 1.2
+---
+format: lucerna/1

@@ -1,0 +1,3 @@
+format: lucerna/1
+objects:
+  - {name: m, type: MESH, mesh: {file: no-such-file.obj}}

@@ -1,0 +1,2 @@
+format: lucerna/1
+render: {resolution_x: [1, 2

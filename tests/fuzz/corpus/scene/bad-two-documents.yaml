@@ -1,0 +1,3 @@
+format: lucerna/1
+---
+format: lucerna/1

@@ -1,0 +1,2 @@
+format: lucerna/1
+camera: {lens: "Ã("}

@@ -1,0 +1,1 @@
+format: lucerna/1

@@ -1,0 +1,23 @@
+# Replays every seed (corpus/) and every past crasher (regressions/) through the fuzz entry
+# points, in the normal and the ASan build, so CI checks them without clang or libFuzzer.
+lc_test(fuzz_regressions fuzz/test_fuzz_regressions.c fuzz lc_scene lc_geom)
+target_sources(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fuzz_scene.c
+               ${CMAKE_CURRENT_LIST_DIR}/fuzz_set.c ${CMAKE_CURRENT_LIST_DIR}/fuzz_mesh.c)
+target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+
+# The libFuzzer targets, configured by tests/fuzz/run.sh: clang, -DLC_FUZZ=ON and every
+# library compiled with -fsanitize=fuzzer-no-link,address,undefined (CMAKE_C_FLAGS).
+if(LC_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LC_FUZZ needs clang (libFuzzer): -DCMAKE_C_COMPILER=clang")
+  endif()
+  foreach(t scene set mesh)
+    add_executable(fuzz_${t} ${CMAKE_CURRENT_LIST_DIR}/fuzz_${t}.c)
+    target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+    target_compile_definitions(fuzz_${t} PRIVATE LC_FUZZ_MAIN)
+    target_compile_options(fuzz_${t} PRIVATE ${LC_WARNINGS})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${t} PRIVATE lc_scene lc_geom)
+    set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+endif()
