@@ -30,7 +30,10 @@ typedef struct lc_render_options {
     int region[4];                   /* x0, y0, x1, y1 in output pixels, (0, 0) top-left */
     lc_render_progress_fn progress;  /* may be NULL */
     void *progress_ctx;
-    const volatile sig_atomic_t *cancel; /* may be NULL; nonzero stops the render soon after */
+    const volatile sig_atomic_t *cancel; /* may be NULL; nonzero stops the render within a
+                                            row of pixels per thread */
+    bool keep_partial;               /* when cancelled: still return the image, its finished
+                                        tiles rendered and the others transparent black */
 } lc_render_options;
 
 /* Work counts (scene-format.md §8 --stats). Rays of the one-pixel apron that tiles share
@@ -61,7 +64,8 @@ void lc_render_options_init(lc_render_options *options);
  * Errors: LC_ERROR_INVALID for a bad region or mesh data (diag names the scene file, line and
  * column of the object's mesh), LC_ERROR_IO for a mesh file that cannot be imported,
  * LC_ERROR_NOMEM, LC_ERROR_INTERNAL (the ray library failed), LC_ERROR_INTERRUPTED when
- * *options->cancel became nonzero. *out is NULL on any error.
+ * *options->cancel became nonzero. *out is NULL on any error, except LC_ERROR_INTERRUPTED
+ * with options->keep_partial, where it holds the partial image (stats are not filled).
  * Thread safety: concurrent renders of the same scene are safe. */
 lc_status lc_render(const lc_scene *scene, const lc_render_options *options, lc_image **out,
                     lc_render_stats *stats, lc_diag *diag);

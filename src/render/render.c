@@ -60,6 +60,7 @@ typedef struct render_job {
     atomic_int next_tile;
     atomic_int cancelled;
     lc_image *image;             /* (x1 − x0) × (y1 − y0) */
+    unsigned char *tile_done;    /* per tile: finished (for a partial image) */
     pthread_mutex_t lock;        /* progress calls and the stats merge */
     int tiles_done;
     lc_tile_counts counts;
@@ -90,8 +91,13 @@ static void *render_worker(void *arg)
         int ty0 = job->y0 + (t / job->tiles_x) * TILE_SIZE;
         int tx1 = tx0 + TILE_SIZE < job->x1 ? tx0 + TILE_SIZE : job->x1;
         int ty1 = ty0 + TILE_SIZE < job->y1 ? ty0 + TILE_SIZE : job->y1;
-        lc_tile_render(&worker, tx0, ty0, tx1, ty1, job->image, job->x0, job->y0, &counts);
+        if (!lc_tile_render(&worker, tx0, ty0, tx1, ty1, job->image, job->x0, job->y0,
+                            job->options->cancel, &counts)) {
+            atomic_store(&job->cancelled, 1);
+            break;
+        }
         pthread_mutex_lock(&job->lock);
+        job->tile_done[t] = 1;
         job->tiles_done++;
         if (job->options->progress)
             job->options->progress(job->options->progress_ctx, job->tiles_done, job->tiles_total);
@@ -105,6 +111,46 @@ static void *render_worker(void *arg)
     pthread_mutex_unlock(&job->lock);
     lc_tile_counts_free(&counts);
     return NULL;
+}
+
+/* Copies the job's counts into the caller's stats (which own their arrays afterwards). */
+static lc_status fill_stats(lc_render_stats *stats, const render_job *job,
+                            const lc_render_state *state, int threads, lc_diag *diag)
+{
+    lc_render_stats_init(stats);
+    size_t n = (size_t)(state->lamp_count ? state->lamp_count : 1);
+    stats->lamp_names = calloc(n, sizeof *stats->lamp_names);
+    stats->lamp_shadow_rays = calloc(n, sizeof *stats->lamp_shadow_rays);
+    if (!stats->lamp_names || !stats->lamp_shadow_rays) {
+        lc_render_stats_free(stats);
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    }
+    stats->camera_rays = job->counts.camera_rays;
+    stats->shading_points = job->counts.shading_points;
+    stats->shadow_rays = job->counts.shadow_rays;
+    stats->adaptive_early_exits = job->counts.adaptive_early_exits;
+    stats->lamp_count = state->lamp_count;
+    for (int i = 0; i < state->lamp_count; i++) {
+        stats->lamp_names[i] = state->lamp_names[i];
+        stats->lamp_shadow_rays[i] = job->counts.lamp_shadow_rays[i];
+    }
+    stats->threads = threads;
+    stats->triangles = state->triangles;
+    return LC_OK;
+}
+
+/* A partial image keeps the finished tiles; the others become transparent black. */
+static void clear_unfinished_tiles(render_job *job)
+{
+    for (int t = 0; t < job->tiles_total; t++) {
+        if (job->tile_done[t])
+            continue;
+        int tx0 = (t % job->tiles_x) * TILE_SIZE, ty0 = (t / job->tiles_x) * TILE_SIZE;
+        int tx1 = tx0 + TILE_SIZE < job->image->width ? tx0 + TILE_SIZE : job->image->width;
+        int ty1 = ty0 + TILE_SIZE < job->image->height ? ty0 + TILE_SIZE : job->image->height;
+        for (int y = ty0; y < ty1; y++)
+            memset(lc_image_pixel(job->image, tx0, y), 0, (size_t)(tx1 - tx0) * 4 * sizeof(float));
+    }
 }
 
 static int resolve_threads(const lc_scene *scene, const lc_render_options *options)
@@ -168,7 +214,11 @@ lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *opt
     st = lc_image_create(x1 - x0, y1 - y0, &job.image, diag);
     if (st == LC_OK)
         st = lc_tile_counts_init(&job.counts, state.lamp_count);
+    if (st == LC_OK && !(job.tile_done = calloc((size_t)job.tiles_total, 1)))
+        st = LC_ERROR_NOMEM;
     if (st != LC_OK) {
+        free(job.tile_done);
+        lc_tile_counts_free(&job.counts);
         lc_image_destroy(job.image);
         lc_render_state_free(&state);
         return st == LC_ERROR_NOMEM ? lc_diag_set(diag, st, NULL, 0, 0, NULL, "out of memory") : st;
@@ -197,36 +247,22 @@ lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *opt
         st = lc_diag_set(diag, LC_ERROR_INTERRUPTED, NULL, 0, 0, NULL, "the render was interrupted");
 
     if (st == LC_OK && stats) {
-        lc_render_stats_init(stats);
-        stats->camera_rays = job.counts.camera_rays;
-        stats->shading_points = job.counts.shading_points;
-        stats->shadow_rays = job.counts.shadow_rays;
-        stats->adaptive_early_exits = job.counts.adaptive_early_exits;
-        stats->lamp_count = state.lamp_count;
-        stats->lamp_names = calloc((size_t)(state.lamp_count ? state.lamp_count : 1), sizeof *stats->lamp_names);
-        stats->lamp_shadow_rays = calloc((size_t)(state.lamp_count ? state.lamp_count : 1), sizeof *stats->lamp_shadow_rays);
-        if (!stats->lamp_names || !stats->lamp_shadow_rays) {
-            lc_render_stats_free(stats);
-            st = lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-        } else {
-            for (int i = 0; i < state.lamp_count; i++) {
-                stats->lamp_names[i] = state.lamp_names[i];
-                stats->lamp_shadow_rays[i] = job.counts.lamp_shadow_rays[i];
-            }
-            stats->threads = started + 1;
-            stats->triangles = state.triangles;
-            stats->seconds_build = t_render - t_build;
-            stats->seconds_render = now_seconds() - t_render;
-        }
+        st = fill_stats(stats, &job, &state, started + 1, diag);
+        stats->seconds_build = t_render - t_build;
+        stats->seconds_render = now_seconds() - t_render;
     }
     lc_tile_counts_free(&job.counts);
     lc_render_state_free(&state);
-    if (st != LC_OK) {
+    if (st == LC_ERROR_INTERRUPTED && options->keep_partial) {
+        clear_unfinished_tiles(&job);
+        *out = job.image;
+    } else if (st != LC_OK) {
         lc_image_destroy(job.image);
-        return st;
+    } else {
+        *out = job.image;
     }
-    *out = job.image;
-    return LC_OK;
+    free(job.tile_done);
+    return st;
 }
 
 lc_status lc_render_write(const lc_scene *scene, const lc_image *image, const char *path,

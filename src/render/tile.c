@@ -314,8 +314,9 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
     }
 }
 
-void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
-                    int origin_x, int origin_y, lc_tile_counts *counts)
+bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
+                    int origin_x, int origin_y, const volatile sig_atomic_t *cancel,
+                    lc_tile_counts *counts)
 {
     const lc_render_state *state = worker->state;
     const lc_camera *cam = &state->camera;
@@ -323,7 +324,9 @@ void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
 
     if (!state->use_osa) {
         /* One sample at the pixel centre, neither filtered nor spread. */
-        for (int y = y0; y < y1; y++)
+        for (int y = y0; y < y1; y++) {
+            if (cancel && *cancel)
+                return false;
             for (int x = x0; x < x1; x++) {
                 float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
                 lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
@@ -337,18 +340,22 @@ void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                 }
                 px[3] = 1.0f;
             }
-        return;
+        }
+        return true;
     }
 
     /* Source pixels: the tile and a one-pixel ring (outside the frame too, as BI's apron). */
     int bw = x1 - x0 + 2, bh = y1 - y0 + 2;
     float *buf = worker->buffer;
     memset(buf, 0, (size_t)bw * (size_t)bh * 4 * sizeof(float));
-    for (int sy = y0 - 1; sy <= y1; sy++)
+    for (int sy = y0 - 1; sy <= y1; sy++) {
+        if (cancel && *cancel)
+            return false;
         for (int sx = x0 - 1; sx <= x1; sx++) {
             bool owned = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
             source_pixel_osa(state, sx, sy, buf, bw, bh, sx - x0 + 1, sy - y0 + 1, owned, counts);
         }
+    }
     for (int y = y0; y < y1; y++)
         for (int x = x0; x < x1; x++) {
             const float *src = buf + 4 * ((size_t)(y - y0 + 1) * (size_t)bw + (size_t)(x - x0 + 1));
@@ -363,4 +370,5 @@ void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                 px[3] = 1.0f;
             }
         }
+    return true;
 }

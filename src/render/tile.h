@@ -3,6 +3,8 @@
 #ifndef LC_RENDER_TILE_H
 #define LC_RENDER_TILE_H
 
+#include <signal.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "io/image.h"
@@ -29,8 +31,10 @@ lc_status lc_tile_worker_init(lc_tile_worker *worker, const lc_render_state *sta
 void lc_tile_worker_free(lc_tile_worker *worker);
 
 /* Renders the full-frame pixels [x0, x1) × [y0, y1) into `image`, whose pixel (0, 0) is
- * full-frame pixel (origin_x, origin_y), and adds the work to *counts. */
-void lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
-                    int origin_x, int origin_y, lc_tile_counts *counts);
+ * full-frame pixel (origin_x, origin_y), and adds the work to *counts. Checks *cancel (may be
+ * NULL) before every row of pixels and returns false, the tile unfinished, once it is set. */
+bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
+                    int origin_x, int origin_y, const volatile sig_atomic_t *cancel,
+                    lc_tile_counts *counts);
 
 #endif

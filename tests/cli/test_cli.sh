@@ -237,6 +237,26 @@ for sig in INT TERM; do
     check "SIG$sig leaves no temporary file" empty_dir "$T/work"
 done
 
+# Interrupted with --save-partial: exit 1 within a second of the signal, the finished tiles
+# written as a complete PNG of the full size, no temporary file.
+"$CLI" render "$T/scenes/plane.yaml" --set render.resolution_x=1600 --set render.resolution_y=1600 \
+    --set render.use_antialiasing=true --set render.antialiasing_samples=16 --save-partial \
+    -o partial.png >"$T/out" 2>"$T/err" &
+pid=$!
+sleep 0.5
+start=$(date +%s%N)
+kill -INT $pid
+wait $pid
+RC=$?
+elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+expect_rc 1 "render --save-partial interrupted"
+err_has "wrote the finished tiles" "render --save-partial interrupted"
+check "the interrupted render stops within a second (took ${elapsed_ms} ms)" [ "$elapsed_ms" -lt 1000 ]
+check "the partial PNG has the full width" [ "$(be32 partial.png 16)" -eq 1600 ]
+check "the partial PNG has the full height" [ "$(be32 partial.png 20)" -eq 1600 ]
+rm -f partial.png
+check "--save-partial leaves no temporary file" empty_dir "$T/work"
+
 # ---- --region ----
 run render "$PLANE" --region 10 5 42 29 -o region.png
 expect_rc 0 "render --region"

@@ -16,6 +16,7 @@
 static const char render_help[] =
     "usage: lucerna render SCENE [-o OUT] [--depth 8|16] [--set KEY=VALUE]... [--threads N]\n"
     "                      [--region X0 Y0 X1 Y1] [--progress auto|bar|lines|none] [--stats FILE|-]\n"
+    "                      [--save-partial]\n"
     "\n"
     "Renders SCENE (YAML or JSON, format lucerna/1) to an image.\n"
     "\n"
@@ -26,6 +27,8 @@ static const char render_help[] =
     "  --region X0 Y0 X1 Y1  only these pixels (top-left origin, X1 Y1 exclusive)\n"
     "  --progress MODE   auto (a bar on a terminal), bar, lines (one line per 10 %), none\n"
     "  --stats FILE|-    write work counts and timings as JSON\n"
+    "  --save-partial    when interrupted (SIGINT, SIGTERM), still write the finished tiles\n"
+    "                    (the others transparent black); the exit status stays 1\n"
     "\n"
     "Exit status: 0 done, 1 rendering or writing failed, 2 bad command line or scene.\n";
 
@@ -158,6 +161,10 @@ int lc_cli_render(int argc, char **argv)
             fputs(render_help, stdout);
             return 0;
         }
+        if (!strcmp(a, "--save-partial")) {
+            options.keep_partial = true;
+            continue;
+        }
         if (!strcmp(a, "--region")) {
             if (i + 4 >= argc)
                 return lc_cli_usage_error("render", "--region needs X0 Y0 X1 Y1");
@@ -254,17 +261,21 @@ int lc_cli_render(int argc, char **argv)
     lc_render_stats_init(&stats);
     int status = 0;
     lc_status st = lc_render(scene, &options, &image, &stats, &diag);
+    char buf[2048];
     if (st != LC_OK) {
-        char buf[2048];
         fprintf(stderr, "%s\n", lc_diag_format(&diag, buf, sizeof buf));
         status = (st == LC_ERROR_INVALID || st == LC_ERROR_IO) ? 2 : 1;
-    } else {
+    }
+    /* A partial image comes back only when interrupted with --save-partial. */
+    if (image) {
         int ox = options.use_region ? options.region[0] : 0;
         int oy = options.use_region ? options.region[1] : 0;
+        lc_diag_init(&diag);
         if (lc_render_write(scene, image, out_path, (int)depth, ox, oy, &diag) != LC_OK) {
-            char buf[2048];
             fprintf(stderr, "%s\n", lc_diag_format(&diag, buf, sizeof buf));
             status = 1;
+        } else if (st != LC_OK) {
+            fprintf(stderr, "lucerna render: wrote the finished tiles to %s\n", out_path);
         } else if (stats_path) {
             status = write_stats(stats_path, &stats, t_loaded - t0, now_seconds() - t0);
         }
