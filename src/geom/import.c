@@ -227,6 +227,38 @@ static lc_status walk(builder *b, const struct aiScene *scene, const struct aiNo
     return LC_OK;
 }
 
+/* assimp 5.2's PLY reader runs past the end of its buffer, or loops forever, on a header
+ * without an end_header line (found by fuzz_mesh; tests/fuzz/regressions/mesh/ply-*).
+ * The PLY format requires that line, so check for it in the first LC_PLY_HEADER_MAX bytes
+ * of a file that assimp would read as PLY: named .ply, or of a type assimp does not know by
+ * name (it then picks its reader by content) and starting with the magic "ply". */
+enum { LC_PLY_HEADER_MAX = 1 << 16 };
+
+static lc_status check_ply_header(const char *path, FILE *fp, lc_diag *diag)
+{
+    const char *dot = strrchr(path, '.');
+    bool named_ply = ends_with(path, ".ply");
+    if (!named_ply && dot && aiIsExtensionSupported(dot))
+        return LC_OK;
+    char *head = malloc(LC_PLY_HEADER_MAX);
+    if (!head)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    size_t n = fread(head, 1, LC_PLY_HEADER_MAX, fp);
+    bool ply = n >= 3 && !memcmp(head, "ply", 3), found = false;
+    for (size_t i = 0; ply && !found && i + 11 <= n; i++) {
+        if (head[i] != '\n' || memcmp(head + i + 1, "end_header", 10) != 0)
+            continue;
+        char next = i + 11 < n ? head[i + 11] : '\n';
+        found = next == '\n' || next == '\r' || next == ' ' || next == '\t';
+    }
+    free(head);
+    if (ply && !found)
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                           "cannot import mesh file \"%s\": its PLY header has no end_header "
+                           "line in its first %d KiB", path, LC_PLY_HEADER_MAX / 1024);
+    return LC_OK;
+}
+
 lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
 {
     memset(out, 0, sizeof *out);
@@ -234,7 +266,10 @@ lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
     if (!fp)
         return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
                            "cannot open mesh file \"%s\": %s", path, strerror(errno));
+    lc_status pre = check_ply_header(path, fp, diag);
     fclose(fp);
+    if (pre != LC_OK)
+        return pre;
     /* No aiProcess_Triangulate: it would split quads, which BI keeps. */
     const struct aiScene *scene = aiImportFile(path, 0);
     if (!scene) {
