@@ -315,6 +315,39 @@ static lc_status check_size(const char *name, float v, lc_diag *diag)
     return LC_OK;
 }
 
+void lc_primitive_counts(const lc_primitive *p, uint64_t *vertices, uint64_t *faces)
+{
+    uint64_t v = 0, f = 0;
+    switch (p->type) {
+    case LC_PRIMITIVE_PLANE: v = 4, f = 1; break;
+    case LC_PRIMITIVE_CUBE: v = 8, f = 6; break;
+    case LC_PRIMITIVE_UV_SPHERE: {
+        uint64_t s = p->segments > 0 ? (uint64_t)p->segments : 0, r = p->ring_count > 1 ? (uint64_t)p->ring_count : 1;
+        v = s * (r - 1) + 2, f = s * r;
+        break;
+    }
+    case LC_PRIMITIVE_ICO_SPHERE: {
+        int sub = p->subdivisions < 1 ? 1 : (p->subdivisions > 20 ? 20 : p->subdivisions);
+        uint64_t n = (uint64_t)1 << (sub - 1);
+        v = 10 * n * n + 2, f = 20 * n * n;
+        break;
+    }
+    case LC_PRIMITIVE_CYLINDER: {
+        uint64_t n = p->vertices > 2 ? (uint64_t)p->vertices : 3;
+        v = 2 * n, f = n + 2 * (n - 2);
+        break;
+    }
+    case LC_PRIMITIVE_GRID: {
+        uint64_t x = p->x_subdivisions < 2 ? 2 : (uint64_t)p->x_subdivisions;
+        uint64_t y = p->y_subdivisions < 2 ? 2 : (uint64_t)p->y_subdivisions;
+        v = x * y, f = (x - 1) * (y - 1);
+        break;
+    }
+    }
+    *vertices = v;
+    *faces = f;
+}
+
 lc_status lc_primitive_build(const lc_primitive *p, lc_mesh *out, lc_diag *diag)
 {
     memset(out, 0, sizeof *out);

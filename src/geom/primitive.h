@@ -57,4 +57,9 @@ lc_primitive lc_primitive_default(lc_primitive_type type);
  * vertices or subdivisions, or more than LC_PRIMITIVE_MAX_FACES faces; LC_ERROR_NOMEM. */
 lc_status lc_primitive_build(const lc_primitive *prim, lc_mesh *out, lc_diag *diag);
 
+/* The vertex and face counts lc_primitive_build would produce (the layouts above), without
+ * building anything: for estimating memory before a scene is built. Parameters out of range
+ * give counts of what they describe (they are not validated here). */
+void lc_primitive_counts(const lc_primitive *prim, uint64_t *vertices, uint64_t *faces);
+
 #endif

@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "core/diag.h"
 #include "geom/import.h"
@@ -149,6 +151,59 @@ void lc_render_state_free(lc_render_state *state)
     memset(state, 0, sizeof *state);
 }
 
+/* Memory the renderer needs per face and per vertex of a mesh: the world-space mesh, normals
+ * and the Embree copy and BVH. Measured at about 200 bytes per quad (a 2001 × 2001 GRID peaks
+ * at 792 MB for 4 M quads and 4 M vertices, docs/performance.md); rounded up. */
+enum { EST_BYTES_PER_FACE = 200, EST_BYTES_PER_VERTEX = 32 };
+
+/* The memory a render may use: physical memory, or less under an address-space or data
+ * limit. */
+static uint64_t available_memory(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    uint64_t avail = pages > 0 && page > 0 ? (uint64_t)pages * (uint64_t)page : UINT64_MAX;
+    const int limits[] = {RLIMIT_AS, RLIMIT_DATA};
+    for (int i = 0; i < 2; i++) {
+        struct rlimit rl;
+        if (getrlimit(limits[i], &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && (uint64_t)rl.rlim_cur < avail)
+            avail = (uint64_t)rl.rlim_cur;
+    }
+    return avail;
+}
+
+/* Refuses, before building anything, a scene whose meshes would not fit in memory: the
+ * running estimate over the visible objects, naming the object that tips it over. Mesh files
+ * are counted after import (their size is unknown before). */
+static lc_status check_memory(const lc_scene *scene, uint64_t extra_faces, uint64_t extra_vertices,
+                              int upto, lc_diag *diag)
+{
+    const uint64_t avail = available_memory();
+    uint64_t faces = extra_faces, vertices = extra_vertices;
+    for (int i = 0; i < scene->object_count && i <= upto; i++) {
+        const lc_object *obj = &scene->objects[i];
+        if (obj->type != LC_OBJECT_MESH || !(obj->layers & scene->render.layers))
+            continue;
+        uint64_t v = 0, f = 0;
+        if (obj->mesh.source == LC_MESH_PRIMITIVE)
+            lc_primitive_counts(&obj->mesh.primitive, &v, &f);
+        else if (obj->mesh.source == LC_MESH_INLINE)
+            v = obj->mesh.vertex_count, f = obj->mesh.face_count;
+        faces += f;
+        vertices += v;
+        double need = (double)faces * EST_BYTES_PER_FACE + (double)vertices * EST_BYTES_PER_VERTEX;
+        if (need > (double)avail) {
+            char path[64];
+            snprintf(path, sizeof path, "objects[%d].mesh", i);
+            return lc_diag_set(diag, LC_ERROR_NOMEM, scene->file, obj->mesh.line, obj->mesh.column, path,
+                               "the meshes up to object \"%s\" need about %.1f GiB (%llu faces, %llu vertices); "
+                               "%.1f GiB of memory are available",
+                               obj->name, need / 1073741824.0, (unsigned long long)faces,
+                               (unsigned long long)vertices, (double)avail / 1073741824.0);
+        }
+    }
+    return LC_OK;
+}
+
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag)
 {
     memset(state, 0, sizeof *state);
@@ -157,8 +212,11 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
     state->height = scene->render.height;
     const uint32_t visible = scene->render.layers;
     lc_status st = build_camera(state, scene, diag);
+    if (st == LC_OK)
+        st = check_memory(scene, 0, 0, scene->object_count, diag);
     if (st != LC_OK)
         return st;
+    uint64_t file_faces = 0, file_vertices = 0; /* of the mesh files imported so far */
 
     state->use_osa = scene->render.use_antialiasing;
     if (state->use_osa) {
@@ -200,6 +258,15 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
         for (uint32_t f = 0; f < m->face_count; f++)
             state->triangles += lc_mesh_face_is_quad(m, f) ? 2 : 1;
         state->mesh_count++;
+        if (obj->mesh.source == LC_MESH_FILE) {
+            file_faces += m->face_count;
+            file_vertices += m->vertex_count;
+            st = check_memory(scene, file_faces, file_vertices, i, diag);
+            if (st != LC_OK) {
+                lc_render_state_free(state);
+                return st;
+            }
+        }
     }
 
     lc_accel_mesh *am = calloc((size_t)(state->mesh_count ? state->mesh_count : 1), sizeof *am);

@@ -295,8 +295,35 @@ static void test_errors(void)
     CHECK_STR_CONTAINS(d.message, "faces");
 }
 
+/* lc_primitive_counts predicts exactly what lc_primitive_build makes. */
+static void test_counts(void)
+{
+    lc_primitive ps[] = {lc_primitive_default(LC_PRIMITIVE_PLANE), lc_primitive_default(LC_PRIMITIVE_CUBE),
+                         lc_primitive_default(LC_PRIMITIVE_UV_SPHERE), lc_primitive_default(LC_PRIMITIVE_ICO_SPHERE),
+                         lc_primitive_default(LC_PRIMITIVE_CYLINDER), lc_primitive_default(LC_PRIMITIVE_GRID),
+                         lc_primitive_default(LC_PRIMITIVE_UV_SPHERE), lc_primitive_default(LC_PRIMITIVE_ICO_SPHERE),
+                         lc_primitive_default(LC_PRIMITIVE_CYLINDER), lc_primitive_default(LC_PRIMITIVE_GRID)};
+    ps[6].segments = 7, ps[6].ring_count = 5;
+    ps[7].subdivisions = 4;
+    ps[8].vertices = 5;
+    ps[9].x_subdivisions = 3, ps[9].y_subdivisions = 17;
+    for (unsigned i = 0; i < sizeof ps / sizeof ps[0]; i++) {
+        uint64_t v, f;
+        lc_primitive_counts(&ps[i], &v, &f);
+        lc_mesh m;
+        CHECK(lc_primitive_build(&ps[i], &m, NULL) == LC_OK);
+        CHECK(v == m.vertex_count);
+        CHECK(f == m.face_count);
+        lc_mesh_free(&m);
+    }
+    uint64_t v, f;
+    lc_primitive_counts(&ps[2], &v, &f);
+    CHECK(v == 482 && f == 512);
+}
+
 int main(void)
 {
+    test_counts();
     test_uv_sphere();
     test_ico_sphere();
     test_cube_plane_grid();

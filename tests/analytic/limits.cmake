@@ -1,0 +1,1 @@
+lc_test(limits analytic/test_limits.c analytic lc_render)
