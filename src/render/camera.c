@@ -9,11 +9,11 @@
 
 void lc_camera_params_default(lc_camera_params *params)
 {
-    params->type = LC_CAMERA_PROJ_PERSP;
+    params->type = LC_CAMERA_PERSP;
     params->lens = 35.0f;
     params->sensor_width = 32.0f;
     params->sensor_height = 18.0f;
-    params->sensor_fit = LC_CAMERA_FIT_AUTO;
+    params->sensor_fit = LC_SENSOR_FIT_AUTO;
     params->ortho_scale = 6.0f;
     params->shift_x = 0.0f;
     params->shift_y = 0.0f;
@@ -69,10 +69,10 @@ static bool finite_positive(float v) { return isfinite(v) && v > 0.0f; }
 
 lc_status lc_camera_init(lc_camera *cam, const lc_camera_params *p, lc_diag *diag)
 {
-    if (p->type != LC_CAMERA_PROJ_PERSP && p->type != LC_CAMERA_PROJ_ORTHO)
+    if (p->type != LC_CAMERA_PERSP && p->type != LC_CAMERA_ORTHO)
         return INVALID("camera.type", "unknown camera type %d", (int)p->type);
-    if (p->sensor_fit != LC_CAMERA_FIT_AUTO && p->sensor_fit != LC_CAMERA_FIT_HORIZONTAL &&
-        p->sensor_fit != LC_CAMERA_FIT_VERTICAL)
+    if (p->sensor_fit != LC_SENSOR_FIT_AUTO && p->sensor_fit != LC_SENSOR_FIT_HORIZONTAL &&
+        p->sensor_fit != LC_SENSOR_FIT_VERTICAL)
         return INVALID("camera.sensor_fit", "unknown sensor fit %d",
                        (int)p->sensor_fit);
     if (p->width < 1 || p->height < 1)
@@ -116,14 +116,14 @@ lc_status lc_camera_init(lc_camera *cam, const lc_camera_params *p, lc_diag *dia
     /* BKE_camera_sensor_fit: AUTO fits the width when xasp·winx ≥ yasp·winy. The sensor
      * dimension follows the *requested* fit (BKE_camera_sensor_size): AUTO uses the width
      * even when it resolves to a vertical fit. */
-    cam->fit_vertical = p->sensor_fit == LC_CAMERA_FIT_VERTICAL ||
-                        (p->sensor_fit == LC_CAMERA_FIT_AUTO && winx < winy);
+    cam->fit_vertical = p->sensor_fit == LC_SENSOR_FIT_VERTICAL ||
+                        (p->sensor_fit == LC_SENSOR_FIT_AUTO && winx < winy);
     cam->viewfac = cam->fit_vertical ? winy : winx;
     float pixsize;
-    if (p->type == LC_CAMERA_PROJ_ORTHO) {
+    if (p->type == LC_CAMERA_ORTHO) {
         pixsize = p->ortho_scale;
     } else {
-        float sensor = p->sensor_fit == LC_CAMERA_FIT_VERTICAL ? p->sensor_height : p->sensor_width;
+        float sensor = p->sensor_fit == LC_SENSOR_FIT_VERTICAL ? p->sensor_height : p->sensor_width;
         pixsize = sensor * p->clip_start / p->lens;
     }
     pixsize /= cam->viewfac;
@@ -153,7 +153,7 @@ void lc_camera_ray_at(const lc_camera *cam, float xs, float ys, lc_camera_ray *r
     float vx = cam->viewplane_xmin + (xs / (float)cam->width) * (cam->viewplane_xmax - cam->viewplane_xmin);
     float vy = cam->viewplane_ymin + (ys / (float)cam->height) * (cam->viewplane_ymax - cam->viewplane_ymin);
     lc_camera_ray r;
-    if (cam->type == LC_CAMERA_PROJ_ORTHO) {
+    if (cam->type == LC_CAMERA_ORTHO) {
         r.origin = lc_v3(vx, vy, 0.0f);
         r.dir = lc_v3(0.0f, 0.0f, -1.0f);
         r.t_min = cam->clip_start;
@@ -176,12 +176,12 @@ void lc_camera_ray_at(const lc_camera *cam, float xs, float ys, lc_camera_ray *r
     }
 }
 
-bool lc_camera_project(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys, float *depth)
+bool lc_camera_typeect(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys, float *depth)
 {
     lc_vec3 pc = lc_mat4_point(&cam->camera_from_world, p_world);
     float d = -pc.z;
     float vx = pc.x, vy = pc.y;
-    if (cam->type == LC_CAMERA_PROJ_PERSP) {
+    if (cam->type == LC_CAMERA_PERSP) {
         if (!(d > 0.0f))
             return false;
         /* Onto the viewplane at z = −clip_start. */
@@ -195,10 +195,10 @@ bool lc_camera_project(const lc_camera *cam, lc_vec3 p_world, float *xs, float *
     return true;
 }
 
-bool lc_camera_project_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y, float *depth)
+bool lc_camera_typeect_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y, float *depth)
 {
     float xs, ys;
-    if (!lc_camera_project(cam, p_world, &xs, &ys, depth))
+    if (!lc_camera_typeect(cam, p_world, &xs, &ys, depth))
         return false;
     *x = xs;
     *y = (float)cam->height - ys;

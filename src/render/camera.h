@@ -17,17 +17,12 @@
 
 #include "core/vec.h"
 #include "lucerna/status.h"
+#include "scene/scene.h"
 
 /* The render camera keeps its own enum names (the scene model has its own) with Blender's DNA
  * values, so a scene value converts with a cast. CAM_PERSP 0, CAM_ORTHO 1. */
-typedef enum lc_camera_proj { LC_CAMERA_PROJ_PERSP = 0, LC_CAMERA_PROJ_ORTHO = 1 } lc_camera_proj;
-
-/* DNA `sensor_fit`. AUTO fits the width when width ≥ height. */
-typedef enum lc_camera_fit {
-    LC_CAMERA_FIT_AUTO = 0,
-    LC_CAMERA_FIT_HORIZONTAL = 1,
-    LC_CAMERA_FIT_VERTICAL = 2
-} lc_camera_fit;
+/* Projection and sensor fit are the scene's lc_camera_type and lc_sensor_fit (values are
+ * Blender's DNA). */
 
 /* What one unit of lens shift is worth, in pixels. */
 typedef enum lc_camera_shift_unit {
@@ -37,10 +32,10 @@ typedef enum lc_camera_shift_unit {
 
 /* Inputs, as the scene gives them. */
 typedef struct lc_camera_params {
-    lc_camera_proj type;
+    lc_camera_type type;
     float lens;                          /* mm, perspective */
     float sensor_width, sensor_height;   /* mm */
-    lc_camera_fit sensor_fit;
+    lc_sensor_fit sensor_fit;
     float ortho_scale;                   /* BU across the fitted dimension */
     float shift_x, shift_y;
     float clip_start, clip_end;          /* distances along the camera's −Z */
@@ -51,7 +46,7 @@ typedef struct lc_camera_params {
 
 /* Derived state. Camera space: eye at the origin, looking down −Z, +Y up. */
 typedef struct lc_camera {
-    lc_camera_proj type;
+    lc_camera_type type;
     int width, height;
     bool fit_vertical;        /* the resolved sensor fit */
     float viewfac;            /* pixels across the fitted dimension: width or height (ycor = 1) */
@@ -100,12 +95,12 @@ void lc_camera_ray_at(const lc_camera *cam, float xs, float ys, lc_camera_ray *r
 /* Projects a world point to BI position (xs, ys); `depth` (may be NULL) receives its distance
  * in front of the camera along −Z. Returns false, leaving the outputs untouched, when a
  * perspective point is not in front of the eye (depth ≤ 0). Clipping is not applied. */
-bool lc_camera_project(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys,
+bool lc_camera_typeect(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys,
                        float *depth);
 
-/* As lc_camera_project, in image coordinates (y down): the point lies in output pixel
+/* As lc_camera_typeect, in image coordinates (y down): the point lies in output pixel
  * (floor(x), floor(y)) when that is inside [0, width) × [0, height). */
-bool lc_camera_project_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y,
+bool lc_camera_typeect_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y,
                              float *depth);
 
 #endif

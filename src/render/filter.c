@@ -151,25 +151,25 @@ static float filt_mitchell(float x)
     return 0.0f;
 }
 
-float lc_filter_weight(lc_filter_type type, float size, float dist, bool centre)
+float lc_filter_weight(lc_pixel_filter type, float size, float dist, bool centre)
 {
     switch (type) {
-    case LC_FILTER_BOX: return centre ? 1.0f : 0.0f;
-    case LC_FILTER_TENT: return dist < size ? size - dist : 0.0f;
-    case LC_FILTER_GAUSSIAN: {
+    case LC_PIXEL_FILTER_BOX: return centre ? 1.0f : 0.0f;
+    case LC_PIXEL_FILTER_TENT: return dist < size ? size - dist : 0.0f;
+    case LC_PIXEL_FILTER_GAUSSIAN: {
         float x = dist * size;
         return 1.0f / expf(x * x) - 1.0f / expf(size * size * 2.25f);
     }
-    case LC_FILTER_QUADRATIC: return filt_quadratic(dist * size);
-    case LC_FILTER_CUBIC: return filt_cubic(dist * size);
-    case LC_FILTER_CATMULLROM: return filt_catmullrom(dist * size);
-    case LC_FILTER_MITCHELL: return filt_mitchell(dist * size);
+    case LC_PIXEL_FILTER_QUADRATIC: return filt_quadratic(dist * size);
+    case LC_PIXEL_FILTER_CUBIC: return filt_cubic(dist * size);
+    case LC_PIXEL_FILTER_CATMULLROM: return filt_catmullrom(dist * size);
+    case LC_PIXEL_FILTER_MITCHELL: return filt_mitchell(dist * size);
     }
     return 0.0f;
 }
 
 /* calc_weight for BI neighbour (i, j) (y up): sample s at jit[s] + (i, j) from that pixel. */
-static float calc_weight(const lc_osa_pattern *p, lc_filter_type type, float size, int i, int j,
+static float calc_weight(const lc_osa_pattern *p, lc_pixel_filter type, float size, int i, int j,
                          float weight[LC_OSA_MAX])
 {
     float total = 0.0f;
@@ -184,9 +184,9 @@ static float calc_weight(const lc_osa_pattern *p, lc_filter_type type, float siz
 }
 
 lc_status lc_filter_table_init(lc_filter_table *table, const lc_osa_pattern *pattern,
-                               lc_filter_type type, float size, lc_diag *diag)
+                               lc_pixel_filter type, float size, lc_diag *diag)
 {
-    if (type < LC_FILTER_BOX || type > LC_FILTER_MITCHELL)
+    if (type < LC_PIXEL_FILTER_BOX || type > LC_PIXEL_FILTER_MITCHELL)
         return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, "render.pixel_filter_type",
                            "unknown filter type %d", (int)type);
     if (!isfinite(size) || !(size > 0.0f))

@@ -14,19 +14,12 @@
 #include <stdint.h>
 
 #include "lucerna/status.h"
+#include "scene/scene.h"
 
 enum { LC_OSA_MAX = 16 };
 
 /* Values are Blender's `r.filtertype`. */
-typedef enum lc_filter_type {
-    LC_FILTER_BOX = 0,
-    LC_FILTER_TENT = 1,
-    LC_FILTER_QUADRATIC = 2,
-    LC_FILTER_CUBIC = 3,
-    LC_FILTER_CATMULLROM = 4,
-    LC_FILTER_GAUSSIAN = 5,
-    LC_FILTER_MITCHELL = 6
-} lc_filter_type;
+/* Filter types are the scene's lc_pixel_filter (values are Blender's `r.filtertype`). */
 
 typedef struct lc_osa_pattern {
     int count;                    /* 5, 8, 11 or 16 */
@@ -62,7 +55,7 @@ void lc_osa_centroid(const lc_osa_pattern *pattern, uint32_t mask, float *dx, fl
  *   GAUSSIAN: exp(−(dist·size)²) − exp(−size²·2.25);
  *   QUADRATIC, CUBIC, CATMULLROM, MITCHELL (B = C = 1/3): kernel(dist·size).
  * The result may be negative (Mitchell, Catmull-Rom lobes, Gaussian tails). */
-float lc_filter_weight(lc_filter_type type, float size, float dist, bool centre);
+float lc_filter_weight(lc_pixel_filter type, float size, float dist, bool centre);
 
 /* Per-sample splat weights: weight[s][1 + dy][1 + dx] is the share of sample s's value that
  * goes to output pixel (x + dx, y + dy), dx, dy in −1…1, y DOWN, normalised by the total over
@@ -77,7 +70,7 @@ typedef struct lc_filter_table {
  * LC_ERROR_INVALID (diag path "render.pixel_filter_type" or "render.filter_size") for an
  * unknown type, a non-finite or non-positive size, or weights whose total is not positive. */
 lc_status lc_filter_table_init(lc_filter_table *table, const lc_osa_pattern *pattern,
-                               lc_filter_type type, float size, lc_diag *diag);
+                               lc_pixel_filter type, float size, lc_diag *diag);
 
 /* The 3 × 3 weights (y down, as above) of a face covering the samples in `mask`: the sum of
  * their per-sample weights, added in BI's order (`fmask1[mask & 255] + fmask2[mask >> 8]`). */

@@ -101,11 +101,11 @@ static lc_status build_camera(lc_render_state *state, const lc_scene *scene, lc_
     const lc_scene_camera *c = &scene->camera;
     lc_camera_params p;
     lc_camera_params_default(&p);
-    p.type = (lc_camera_proj)c->type;
+    p.type = c->type;
     p.lens = c->lens;
     p.sensor_width = c->sensor_width;
     p.sensor_height = c->sensor_height;
-    p.sensor_fit = (lc_camera_fit)c->sensor_fit;
+    p.sensor_fit = c->sensor_fit;
     p.ortho_scale = c->ortho_scale;
     p.shift_x = c->shift_x;
     p.shift_y = c->shift_y;
@@ -224,7 +224,7 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
             return lc_diag_set(diag, LC_ERROR_INVALID, scene->file, 0, 0, "render.antialiasing_samples",
                                "expected one of 5, 8, 11, 16");
         st = lc_filter_table_init(&state->filter, &state->osa,
-                                  (lc_filter_type)scene->render.pixel_filter_type,
+                                  scene->render.pixel_filter_type,
                                   scene->render.filter_size, diag);
         if (st != LC_OK)
             return st;

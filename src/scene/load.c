@@ -131,11 +131,11 @@ static void world_defaults(lc_world *w, lc_compat compat)
 static void camera_defaults(lc_scene_camera *cam)
 {
     memset(cam, 0, sizeof *cam);
-    cam->type = LC_SCENE_CAMERA_PERSP;
+    cam->type = LC_CAMERA_PERSP;
     cam->lens = 35.0f;
     cam->sensor_width = 32.0f;
     cam->sensor_height = 18.0f;
-    cam->sensor_fit = LC_SCENE_SENSOR_FIT_AUTO;
+    cam->sensor_fit = LC_SENSOR_FIT_AUTO;
     cam->ortho_scale = 6.0f;
     cam->clip_start = 0.1f;
     cam->clip_end = 100.0f;
@@ -276,8 +276,8 @@ static bool parse_camera(lc_load_ctx *c, const lc_yaml_node *map, lc_scene_camer
         return lc_fail(c, at, p, "expected clip_start < clip_end; got clip_start %g, clip_end %g",
                        (double)cam->clip_start, (double)cam->clip_end);
     }
-    cam->type = (lc_scene_camera_type)type;
-    cam->sensor_fit = (lc_scene_sensor_fit)fit;
+    cam->type = (lc_camera_type)type;
+    cam->sensor_fit = (lc_sensor_fit)fit;
     return true;
 }
 

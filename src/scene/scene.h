@@ -54,21 +54,21 @@ typedef struct lc_world {
 } lc_world;
 
 /* Values match render's lc_camera_proj and lc_camera_fit. */
-typedef enum lc_scene_camera_type {
-    LC_SCENE_CAMERA_PERSP = 0,
-    LC_SCENE_CAMERA_ORTHO = 1
-} lc_scene_camera_type;
-typedef enum lc_scene_sensor_fit {
-    LC_SCENE_SENSOR_FIT_AUTO = 0,
-    LC_SCENE_SENSOR_FIT_HORIZONTAL = 1,
-    LC_SCENE_SENSOR_FIT_VERTICAL = 2
-} lc_scene_sensor_fit;
+typedef enum lc_camera_type {
+    LC_CAMERA_PERSP = 0,
+    LC_CAMERA_ORTHO = 1
+} lc_camera_type;
+typedef enum lc_sensor_fit {
+    LC_SENSOR_FIT_AUTO = 0,
+    LC_SENSOR_FIT_HORIZONTAL = 1,
+    LC_SENSOR_FIT_VERTICAL = 2
+} lc_sensor_fit;
 
 typedef struct lc_scene_camera {
-    lc_scene_camera_type type;
+    lc_camera_type type;
     float lens;                          /* mm, 1 … 5000 */
     float sensor_width, sensor_height;   /* mm, > 0 */
-    lc_scene_sensor_fit sensor_fit;
+    lc_sensor_fit sensor_fit;
     float ortho_scale;                   /* > 0 */
     float shift_x, shift_y;
     float clip_start, clip_end;          /* 0 < start < end */

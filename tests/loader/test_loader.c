@@ -173,11 +173,11 @@ static void test_full_scene(void)
     CHECK_NEAR(s->world.ambient_color[1], 0.25, 0);
 
     const lc_scene_camera *c = &s->camera;
-    CHECK(c->type == LC_SCENE_CAMERA_ORTHO);
+    CHECK(c->type == LC_CAMERA_ORTHO);
     CHECK_NEAR(c->lens, 50, 0);
     CHECK_NEAR(c->sensor_width, 36, 0);
     CHECK_NEAR(c->sensor_height, 24, 0);
-    CHECK(c->sensor_fit == LC_SCENE_SENSOR_FIT_VERTICAL);
+    CHECK(c->sensor_fit == LC_SENSOR_FIT_VERTICAL);
     CHECK_NEAR(c->ortho_scale, 10, 0);
     CHECK_NEAR(c->shift_x, 0.25, 0);
     CHECK_NEAR(c->shift_y, -0.5, 0);
@@ -349,9 +349,9 @@ static void test_defaults(void)
         CHECK_NEAR(s->world.zenith_color[0], new ? 0.01 : 0.1, 1e-7);
         CHECK(!s->world.use_sky_blend && s->world.ambient_color[0] == 0.0f);
         const lc_scene_camera *c = &s->camera;
-        CHECK(c->type == LC_SCENE_CAMERA_PERSP && c->lens == 35.0f);
+        CHECK(c->type == LC_CAMERA_PERSP && c->lens == 35.0f);
         CHECK(c->sensor_width == 32.0f && c->sensor_height == 18.0f);
-        CHECK(c->sensor_fit == LC_SCENE_SENSOR_FIT_AUTO && c->ortho_scale == 6.0f);
+        CHECK(c->sensor_fit == LC_SENSOR_FIT_AUTO && c->ortho_scale == 6.0f);
         CHECK(c->shift_x == 0.0f && c->clip_start == 0.1f && c->clip_end == 100.0f);
         CHECK_NEAR(c->location[0], 7.4811, 1e-6);
         CHECK_NEAR(c->location[1], -6.5076, 1e-6);

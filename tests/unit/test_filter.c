@@ -7,9 +7,9 @@
 #include <math.h>
 
 static const int counts[4] = {5, 8, 11, 16};
-static const lc_filter_type types[7] = {LC_FILTER_BOX,        LC_FILTER_TENT,     LC_FILTER_QUADRATIC,
-                                        LC_FILTER_CUBIC,      LC_FILTER_CATMULLROM, LC_FILTER_GAUSSIAN,
-                                        LC_FILTER_MITCHELL};
+static const lc_pixel_filter types[7] = {LC_PIXEL_FILTER_BOX,        LC_PIXEL_FILTER_TENT,     LC_PIXEL_FILTER_QUADRATIC,
+                                        LC_PIXEL_FILTER_CUBIC,      LC_PIXEL_FILTER_CATMULLROM, LC_PIXEL_FILTER_GAUSSIAN,
+                                        LC_PIXEL_FILTER_MITCHELL};
 
 static lc_osa_pattern pattern(int n)
 {
@@ -18,7 +18,7 @@ static lc_osa_pattern pattern(int n)
     return p;
 }
 
-static lc_filter_table table(const lc_osa_pattern *p, lc_filter_type t, float size)
+static lc_filter_table table(const lc_osa_pattern *p, lc_pixel_filter t, float size)
 {
     lc_filter_table tab;
     lc_diag d;
@@ -121,39 +121,39 @@ static void test_centlut(void)
 static void test_kernels(void)
 {
     /* Box: the centre pixel only. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_BOX, 1.0f, 0.7f, true), 1.0, 0);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_BOX, 1.0f, 0.3f, false), 0.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_BOX, 1.0f, 0.7f, true), 1.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_BOX, 1.0f, 0.3f, false), 0.0, 0);
     /* Tent: size − d inside size. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_TENT, 1.5f, 0.5f, true), 1.0, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_TENT, 1.5f, 1.6f, false), 0.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_TENT, 1.5f, 0.5f, true), 1.0, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_TENT, 1.5f, 1.6f, false), 0.0, 0);
     /* Gaussian: exp(−(d·s)²) − exp(−2.25·s²). */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_GAUSSIAN, 1.0f, 0.0f, true), 1.0 - 0.105399737, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_GAUSSIAN, 1.0f, 1.5f, false), 0.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_GAUSSIAN, 0.5f, 1.0f, false), 0.778800783 - 0.569782825, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_GAUSSIAN, 1.0f, 0.0f, true), 1.0 - 0.105399737, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_GAUSSIAN, 1.0f, 1.5f, false), 0.0, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_GAUSSIAN, 0.5f, 1.0f, false), 0.778800783 - 0.569782825, 1e-6);
     /* Quadratic B-spline: 0.75 − x², then (x − 1.5)²/2. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_QUADRATIC, 1.0f, 0.0f, true), 0.75, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_QUADRATIC, 1.0f, 0.5f, true), 0.5, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_QUADRATIC, 1.0f, 1.0f, false), 0.125, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_QUADRATIC, 2.0f, 0.25f, true), 0.5, 1e-7); /* kernel(d·size) */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_QUADRATIC, 1.0f, 1.5f, false), 0.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_QUADRATIC, 1.0f, 0.0f, true), 0.75, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_QUADRATIC, 1.0f, 0.5f, true), 0.5, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_QUADRATIC, 1.0f, 1.0f, false), 0.125, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_QUADRATIC, 2.0f, 0.25f, true), 0.5, 1e-7); /* kernel(d·size) */
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_QUADRATIC, 1.0f, 1.5f, false), 0.0, 0);
     /* Cubic B-spline: 2/3 at 0, 1/6 at 1, (2 − x)³/6. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CUBIC, 1.0f, 0.0f, true), 2.0 / 3.0, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CUBIC, 1.0f, 1.0f, false), 1.0 / 6.0, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CUBIC, 1.0f, 1.5f, false), 0.125 / 6.0, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CUBIC, 1.0f, 2.0f, false), 0.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CUBIC, 1.0f, 0.0f, true), 2.0 / 3.0, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CUBIC, 1.0f, 1.0f, false), 1.0 / 6.0, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CUBIC, 1.0f, 1.5f, false), 0.125 / 6.0, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CUBIC, 1.0f, 2.0f, false), 0.0, 0);
     /* Catmull-Rom: 1 at 0, 0 at 1, −1/16 at 1.5. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CATMULLROM, 1.0f, 0.0f, true), 1.0, 1e-7);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CATMULLROM, 1.0f, 1.0f, false), 0.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_CATMULLROM, 1.0f, 1.5f, false), -0.0625, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CATMULLROM, 1.0f, 0.0f, true), 1.0, 1e-7);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CATMULLROM, 1.0f, 1.0f, false), 0.0, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_CATMULLROM, 1.0f, 1.5f, false), -0.0625, 1e-6);
     /* Mitchell B = C = 1/3: 16/18 at 0, 1/18 at 1, 0 at 2; at 0.5
      * (1/6)(7·0.125 − 12·0.25 + 16/3) = 0.534722; at 1.5
      * (1/6)(−(7/3)·3.375 + 12·2.25 − 20·1.5 + 32/3) = −0.034722. */
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_MITCHELL, 1.0f, 0.0f, true), 16.0 / 18.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_MITCHELL, 1.0f, 1.0f, false), 1.0 / 18.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_MITCHELL, 1.0f, 0.5f, true), (0.875 - 3.0 + 16.0 / 3.0) / 6.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_MITCHELL, 1.0f, 1.5f, false),
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_MITCHELL, 1.0f, 0.0f, true), 16.0 / 18.0, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_MITCHELL, 1.0f, 1.0f, false), 1.0 / 18.0, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_MITCHELL, 1.0f, 0.5f, true), (0.875 - 3.0 + 16.0 / 3.0) / 6.0, 1e-6);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_MITCHELL, 1.0f, 1.5f, false),
                (-7.0 / 3.0 * 3.375 + 27.0 - 30.0 + 32.0 / 3.0) / 6.0, 1e-6);
-    CHECK_NEAR(lc_filter_weight(LC_FILTER_MITCHELL, 1.0f, 2.0f, false), 0.0, 0);
+    CHECK_NEAR(lc_filter_weight(LC_PIXEL_FILTER_MITCHELL, 1.0f, 2.0f, false), 0.0, 0);
 }
 
 static void test_normalisation(void)
@@ -187,7 +187,7 @@ static void test_box(void)
 {
     for (int k = 0; k < 4; k++) {
         lc_osa_pattern p = pattern(counts[k]);
-        lc_filter_table tab = table(&p, LC_FILTER_BOX, 1.0f);
+        lc_filter_table tab = table(&p, LC_PIXEL_FILTER_BOX, 1.0f);
         for (int s = 0; s < p.count; s++)
             for (int r = 0; r < 3; r++)
                 for (int c = 0; c < 3; c++)
@@ -201,7 +201,7 @@ static void test_box(void)
 static void test_orientation(void)
 {
     lc_osa_pattern p = pattern(8);
-    lc_filter_table tab = table(&p, LC_FILTER_TENT, 1.0f);
+    lc_filter_table tab = table(&p, LC_PIXEL_FILTER_TENT, 1.0f);
     double w[8][3][3], total = 0.0;
     for (int s = 0; s < 8; s++)
         for (int dy = -1; dy <= 1; dy++)
@@ -226,7 +226,7 @@ static void test_orientation(void)
 static void test_mask_weights(void)
 {
     lc_osa_pattern p = pattern(16);
-    lc_filter_table tab = table(&p, LC_FILTER_MITCHELL, 1.0f);
+    lc_filter_table tab = table(&p, LC_PIXEL_FILTER_MITCHELL, 1.0f);
     float m[3][3];
     uint32_t mask = (1u << 0) | (1u << 9) | (1u << 15);
     lc_filter_mask_weights(&tab, mask, m);
@@ -293,14 +293,14 @@ static void test_invalid(void)
     lc_filter_table tab;
     lc_diag d;
     lc_diag_init(&d);
-    CHECK(lc_filter_table_init(&tab, &p, LC_FILTER_GAUSSIAN, 0.0f, &d) == LC_ERROR_INVALID);
+    CHECK(lc_filter_table_init(&tab, &p, LC_PIXEL_FILTER_GAUSSIAN, 0.0f, &d) == LC_ERROR_INVALID);
     CHECK_STR_CONTAINS(d.path, "render.filter_size");
     lc_diag_init(&d);
-    CHECK(lc_filter_table_init(&tab, &p, LC_FILTER_TENT, NAN, &d) == LC_ERROR_INVALID);
+    CHECK(lc_filter_table_init(&tab, &p, LC_PIXEL_FILTER_TENT, NAN, &d) == LC_ERROR_INVALID);
     lc_diag_init(&d);
-    CHECK(lc_filter_table_init(&tab, &p, (lc_filter_type)9, 1.0f, &d) == LC_ERROR_INVALID);
+    CHECK(lc_filter_table_init(&tab, &p, (lc_pixel_filter)9, 1.0f, &d) == LC_ERROR_INVALID);
     CHECK_STR_CONTAINS(d.path, "render.pixel_filter_type");
-    CHECK(lc_filter_table_init(&tab, &p, LC_FILTER_GAUSSIAN, 1.0f, NULL) == LC_OK);
+    CHECK(lc_filter_table_init(&tab, &p, LC_PIXEL_FILTER_GAUSSIAN, 1.0f, NULL) == LC_OK);
 }
 
 int main(void)
