@@ -19,8 +19,6 @@
 #include "lucerna/status.h"
 #include "scene/scene.h"
 
-/* The render camera keeps its own enum names (the scene model has its own) with Blender's DNA
- * values, so a scene value converts with a cast. CAM_PERSP 0, CAM_ORTHO 1. */
 /* Projection and sensor fit are the scene's lc_camera_type and lc_sensor_fit (values are
  * Blender's DNA). */
 

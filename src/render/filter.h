@@ -18,7 +18,6 @@
 
 enum { LC_OSA_MAX = 16 };
 
-/* Values are Blender's `r.filtertype`. */
 /* Filter types are the scene's lc_pixel_filter (values are Blender's `r.filtertype`). */
 
 typedef struct lc_osa_pattern {
