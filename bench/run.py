@@ -279,7 +279,7 @@ def main():
             _, _, pada = read_ppm16(images[("pov", "a16", osa)])
             errors[("povray", osa)] = mean_abs_error(pada, pref)
     for (tool, osa), e in errors.items():
-        emit(results, {"case": "spheres-a16-%s" % osa, "tool": tool, "mean_abs_error_vs_256": round(e, 6)}, log)
+        emit(results, {"case": "spheres-a16-%s" % osa, "tool": tool, "mean_abs_error_vs_256": float("%.4g" % e)}, log)
 
     emit(results, {"case": "machine", "uptime_end": uptime()}, log)
     table(results, errors)
@@ -328,12 +328,12 @@ def table(results, errors):
         el, ep = errors.get(("lucerna", osa)), errors.get(("povray", osa))
         if luc and pov and el is not None and ep is not None:
             row("a16 %s 2t: Lucerna Adaptive QMC vs POV adaptive 1" % osa,
-                "wall %.2f s vs %.2f s; mean |err| vs 256 rays %.5f vs %.5f" % (luc["wall"], pov["wall"], el, ep),
+                "wall %.2f s vs %.2f s; mean |err| vs 256 rays %.3g vs %.3g" % (luc["wall"], pov["wall"], el, ep),
                 "faster and lower error", luc["wall"] < pov["wall"] and el < ep)
             eh = errors.get(("lucerna-halton256", osa))
             if eh is not None:
                 row("a16 %s: Lucerna Halton 256 rays (threshold 0) vs Constant 256" % osa,
-                    "mean |err| %.5f (the metric's floor for Lucerna)" % eh, "-", None)
+                    "mean |err| %.3g (the metric's floor for Lucerna)" % eh, "-", None)
     for sh in ("hard", "c16", "a16"):
         for osa in OSA:
             a, b = find("spheres-%s-%s" % (sh, osa), "lucerna", 1), find("spheres-%s-%s" % (sh, osa), "lucerna", 2)
