@@ -179,7 +179,10 @@ lc_status lc_accel_create(const lc_accel_mesh *meshes, uint32_t mesh_count, lc_a
         return lc_diag_set(diag, LC_ERROR_NOMEM, "", 0, 0, "", "accel: out of memory");
     }
 
-    a->device = rtcNewDevice(NULL);
+    /* LC_EMBREE_CONFIG passes Embree's device configuration through (docs/cli.md
+     * § Environment), e.g. "isa=avx2" under valgrind, which cannot run AVX-512. */
+    const char *config = getenv("LC_EMBREE_CONFIG");
+    a->device = rtcNewDevice(config && config[0] ? config : NULL);
     if (!a->device) {
         enum RTCError code = rtcGetDeviceError(NULL);
         lc_accel_destroy(a);
