@@ -31,7 +31,7 @@ typedef struct lc_render_options {
     lc_render_progress_fn progress;  /* may be NULL */
     void *progress_ctx;
     const volatile sig_atomic_t *cancel; /* may be NULL; nonzero stops the render within a
-                                            row of pixels per thread */
+                                            pixel per thread */
     bool keep_partial;               /* when cancelled: still return the image, its finished
                                         tiles rendered and the others transparent black */
 } lc_render_options;

@@ -325,9 +325,9 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
     if (!state->use_osa) {
         /* One sample at the pixel centre, neither filtered nor spread. */
         for (int y = y0; y < y1; y++) {
-            if (cancel && *cancel)
-                return false;
             for (int x = x0; x < x1; x++) {
+                if (cancel && *cancel)
+                    return false;
                 float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
                 lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
                 hit_group g;
@@ -349,9 +349,9 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
     float *buf = worker->buffer;
     memset(buf, 0, (size_t)bw * (size_t)bh * 4 * sizeof(float));
     for (int sy = y0 - 1; sy <= y1; sy++) {
-        if (cancel && *cancel)
-            return false;
         for (int sx = x0 - 1; sx <= x1; sx++) {
+            if (cancel && *cancel)
+                return false;
             bool owned = sx >= x0 && sx < x1 && sy >= y0 && sy < y1;
             source_pixel_osa(state, sx, sy, buf, bw, bh, sx - x0 + 1, sy - y0 + 1, owned, counts);
         }

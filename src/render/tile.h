@@ -32,7 +32,7 @@ void lc_tile_worker_free(lc_tile_worker *worker);
 
 /* Renders the full-frame pixels [x0, x1) × [y0, y1) into `image`, whose pixel (0, 0) is
  * full-frame pixel (origin_x, origin_y), and adds the work to *counts. Checks *cancel (may be
- * NULL) before every row of pixels and returns false, the tile unfinished, once it is set. */
+ * NULL) before every pixel and returns false, the tile unfinished, once it is set. */
 bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_image *image,
                     int origin_x, int origin_y, const volatile sig_atomic_t *cancel,
                     lc_tile_counts *counts);
