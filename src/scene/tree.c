@@ -163,11 +163,14 @@ static bool is_blank(char c)
     return c == ' ' || c == '\t';
 }
 
-/* libfyaml 0.7.12 garbles single-quoted scalars with '' escapes ('a''''b' reads as "a'''",
- * a continuation line starting with '' folds to a line feed), leaks its chunk buffer on a
- * long run of them (found by fuzz_scene; tests/fuzz/regressions/scene/) and reads "\r\n" as
- * two breaks. So the loader folds single-quoted scalars itself from the source between the
- * quotes, as YAML 1.2 §7.3.2 says: '' is one quote; a line break with the blanks around it
+/* libfyaml 0.7.12 garbles quoted scalars: adjacent '' escapes ('a''''b' reads as "a'''"), a
+ * continuation line starting with '', escaped backslashes before an escaped line break (no
+ * text at all), "\r\n" read as two breaks; and it leaks its chunk buffer whenever the text
+ * outgrows its own size estimate (found by fuzz_scene; tests/fuzz/regressions/scene/). So
+ * the loader decodes quoted scalars itself from the source between the quotes, which
+ * libfyaml's token marks delimit.
+ *
+ * Single-quoted, YAML 1.2 §7.3.2: '' is one quote; a line break with the blanks around it
  * folds to a space, or to n line feeds when n empty lines follow; the first line keeps its
  * leading blanks and the last its trailing ones. `out` holds `len` bytes (the text never
  * grows); returns the text length. */
@@ -212,24 +215,150 @@ static size_t fold_single_quoted(const char *raw, size_t len, char *out)
     }
 }
 
-/* A single-quoted scalar from the source (fold_single_quoted); NULL if out of memory, or if
- * libfyaml's marks do not delimit it inside `data` (then *fallback is set). */
-static lc_yaml_node *single_quoted_scalar(const char *data, size_t size, struct fy_token *tok,
-                                          const char *file, int line, int column,
-                                          bool *fallback)
+/* Index just past the line break at raw[i] ("\r\n" is one). */
+static size_t skip_break(const char *raw, size_t len, size_t i)
+{
+    return i + (raw[i] == '\r' && i + 1 < len && raw[i + 1] == '\n' ? 2 : 1);
+}
+
+static int hex_digit(char c)
+{
+    return c >= '0' && c <= '9' ? c - '0'
+           : c >= 'a' && c <= 'f' ? c - 'a' + 10
+           : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                  : -1;
+}
+
+/* Appends code point cp as UTF-8; false for a surrogate or a value past U+10FFFF. */
+static bool put_utf8(uint32_t cp, char *out, size_t *o)
+{
+    if ((cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+        return false;
+    if (cp < 0x80) {
+        out[(*o)++] = (char)cp;
+    } else if (cp < 0x800) {
+        out[(*o)++] = (char)(0xC0 | (cp >> 6));
+        out[(*o)++] = (char)(0x80 | (cp & 0x3F));
+    } else if (cp < 0x10000) {
+        out[(*o)++] = (char)(0xE0 | (cp >> 12));
+        out[(*o)++] = (char)(0x80 | ((cp >> 6) & 0x3F));
+        out[(*o)++] = (char)(0x80 | (cp & 0x3F));
+    } else {
+        out[(*o)++] = (char)(0xF0 | (cp >> 18));
+        out[(*o)++] = (char)(0x80 | ((cp >> 12) & 0x3F));
+        out[(*o)++] = (char)(0x80 | ((cp >> 6) & 0x3F));
+        out[(*o)++] = (char)(0x80 | (cp & 0x3F));
+    }
+    return true;
+}
+
+/* A double-quoted scalar's content, as YAML 1.2 §7.3.1 says: the escapes of §5.7; a line
+ * break with the blanks around it folds as in fold_single_quoted; an escaped line break
+ * ("\" at the end of a line) joins the lines, keeping the blanks before the "\", dropping
+ * the next line's leading ones, each empty line after it giving a line feed. `out` holds
+ * 2 × `len` bytes (\L and \P grow from 2 bytes to 3). False on an escape libfyaml should
+ * have rejected (then its own text is used). */
+static bool fold_double_quoted(const char *raw, size_t len, char *out, size_t *out_len)
+{
+    static const char simple_in[] = "0abt\tnvfre \"/\\";
+    static const char simple_out[] = "\0\a\b\t\t\n\v\f\r\x1B \"/\\";
+    size_t o = 0, i = 0;
+    while (i < len) {
+        char c = raw[i];
+        if (is_blank(c)) {
+            size_t j = i;
+            while (j < len && is_blank(raw[j]))
+                j++;
+            if (j == len || !is_break(raw[j])) { /* blanks before a break fold away */
+                memcpy(out + o, raw + i, j - i);
+                o += j - i;
+            }
+            i = j;
+            continue;
+        }
+        bool escaped_break = c == '\\' && i + 1 < len && is_break(raw[i + 1]);
+        if (is_break(c) || escaped_break) {
+            i = skip_break(raw, len, escaped_break ? i + 1 : i);
+            size_t empties = 0;
+            for (;;) {
+                size_t j = i;
+                while (j < len && is_blank(raw[j]))
+                    j++;
+                i = j;
+                if (j == len || !is_break(raw[j]))
+                    break;
+                empties++;
+                i = skip_break(raw, len, j);
+            }
+            if (empties) {
+                memset(out + o, '\n', empties);
+                o += empties;
+            } else if (!escaped_break) {
+                out[o++] = ' ';
+            }
+            continue;
+        }
+        if (c != '\\') {
+            out[o++] = c;
+            i++;
+            continue;
+        }
+        if (i + 1 == len)
+            return false;
+        char e = raw[i + 1];
+        i += 2;
+        const char *simple = e ? strchr(simple_in, e) : NULL;
+        if (simple) {
+            out[o++] = simple_out[simple - simple_in];
+            continue;
+        }
+        uint32_t cp = 0;
+        int digits = e == 'x' ? 2 : e == 'u' ? 4 : e == 'U' ? 8 : 0;
+        if (e == 'N')
+            cp = 0x85;
+        else if (e == '_')
+            cp = 0xA0;
+        else if (e == 'L')
+            cp = 0x2028;
+        else if (e == 'P')
+            cp = 0x2029;
+        else if (!digits || len - i < (size_t)digits)
+            return false;
+        for (int k = 0; k < digits; k++) {
+            int h = hex_digit(raw[i++]);
+            if (h < 0)
+                return false;
+            cp = cp << 4 | (uint32_t)h;
+        }
+        if (!put_utf8(cp, out, &o))
+            return false;
+    }
+    *out_len = o;
+    return true;
+}
+
+/* A quoted scalar decoded from the source (fold_single_quoted, fold_double_quoted); NULL if
+ * out of memory, or if libfyaml's marks do not delimit it inside `data` or the decoder gives
+ * up (then *fallback is set and libfyaml's text is used). */
+static lc_yaml_node *quoted_scalar(const char *data, size_t size, struct fy_token *tok,
+                                   bool double_quoted, const char *file, int line, int column,
+                                   bool *fallback)
 {
     const struct fy_mark *sm = fy_token_start_mark(tok), *em = fy_token_end_mark(tok);
     *fallback = !sm || !em || sm->input_pos > em->input_pos || em->input_pos > size;
     if (*fallback)
         return NULL;
-    size_t len = em->input_pos - sm->input_pos;
-    char *text = malloc(len ? len : 1);
+    size_t len = em->input_pos - sm->input_pos, n = 0;
+    char *text = malloc(2 * len + 1);
     if (!text)
         return NULL;
-    lc_yaml_node *n = new_scalar_n(text, fold_single_quoted(data + sm->input_pos, len, text),
-                                   file, line, column);
+    if (double_quoted)
+        *fallback = !fold_double_quoted(data + sm->input_pos, len, text, &n);
+    else
+        n = fold_single_quoted(data + sm->input_pos, len, text);
+    lc_yaml_node *node = *fallback ? NULL : new_scalar_n(text, n, file, line, column);
     free(text);
-    return n;
+    return node;
 }
 
 /* Rejects what no scene needs and libfyaml 0.7 mishandles: control bytes, invalid UTF-8
@@ -321,10 +450,11 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
             break;
         case FYET_SCALAR: {
             bool fallback = true;
-            if (e->scalar.value &&
-                fy_scalar_token_get_style(e->scalar.value) == FYSS_SINGLE_QUOTED)
-                node = single_quoted_scalar(data, size, e->scalar.value, file, line, column,
-                                            &fallback);
+            enum fy_scalar_style style =
+                e->scalar.value ? fy_scalar_token_get_style(e->scalar.value) : FYSS_PLAIN;
+            if (style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED)
+                node = quoted_scalar(data, size, e->scalar.value, style == FYSS_DOUBLE_QUOTED,
+                                     file, line, column, &fallback);
             if (fallback) {
                 size_t len = 0;
                 const char *text =
@@ -338,11 +468,9 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
             if (node && !e->scalar.value)
                 node->plain = true; /* an empty value is a null */
             /* libfyaml marks a quoted scalar after its opening quote: cite the quote. */
-            if (node && e->scalar.value && node->column > 1) {
-                enum fy_scalar_style style = fy_scalar_token_get_style(e->scalar.value);
-                if (style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED)
-                    node->column--;
-            }
+            if (node && e->scalar.value && node->column > 1 &&
+                (style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED))
+                node->column--;
             break;
         }
         case FYET_SEQUENCE_START:

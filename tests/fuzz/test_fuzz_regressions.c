@@ -109,10 +109,9 @@ static int replay(const char *folder, const struct kind *k, bool seeds)
     return ran;
 }
 
-/* The loader folds single-quoted scalars itself (libfyaml 0.7.12 garbles adjacent ''
- * escapes and leaks on long runs of them: regressions/scene/leak-single-quoted-escapes.yaml).
- * Expected names worked out from YAML 1.2 §7.3.2 by hand. */
-static void check_single_quoted(const char *scalar, const char *expected)
+/* The loader decodes quoted scalars itself (libfyaml 0.7.12 garbles some and leaks:
+ * regressions/scene/leak-*). Expected names worked out by hand from YAML 1.2 §7.3. */
+static void check_quoted(const char *scalar, const char *expected)
 {
     char text[512];
     snprintf(text, sizeof text, "format: lucerna/1\nobjects:\n  - type: LAMP\n    name: %s\n",
@@ -130,13 +129,17 @@ static void check_single_quoted(const char *scalar, const char *expected)
 
 int main(void)
 {
-    check_single_quoted("'it''s'", "it's");
-    check_single_quoted("'x''''a'", "x''a");
-    check_single_quoted("''''''", "''");
-    check_single_quoted("'a b\n     c''d\n\n     ''e'", "a b c'd\n'e");
-    check_single_quoted("'\n     ''\n     '''", " ' '");
-    check_single_quoted("'  lead\n     trail  '", "  lead trail  ");
-    check_single_quoted("'a\r\n     b'", "a b");
+    check_quoted("'it''s'", "it's");
+    check_quoted("'x''''a'", "x''a");
+    check_quoted("''''''", "''");
+    check_quoted("'a b\n     c''d\n\n     ''e'", "a b c'd\n'e");
+    check_quoted("'\n     ''\n     '''", " ' '");
+    check_quoted("'  lead\n     trail  '", "  lead trail  ");
+    check_quoted("'a\r\n     b'", "a b");
+    check_quoted("\"a\\u00e9\\x41\\N\\t\\\"\"", "a\xC3\xA9" "A\xC2\x85\t\"");
+    check_quoted("\"\\\\\\\n     \\\\\\\\\\\\ \\\\ \\\\\\\\\\\n     \"", "\\\\\\\\ \\ \\\\");
+    check_quoted("\"a \\\n\n     b\"", "a \nb");
+    check_quoted("\"fold  \n     me\"", "fold me");
     const char *src = getenv("LC_SOURCE_DIR");
     if (!src || !src[0])
         src = "..";
