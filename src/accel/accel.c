@@ -246,10 +246,21 @@ size_t lc_accel_memory_bytes(const lc_accel *accel)
     return b > 0 ? (size_t)b : 0;
 }
 
+/* Embree takes ray origin and direction components within ±1.844e18 only (FLT_LARGE in its
+ * RayK::valid; the Debian build asserts it and aborts): a camera placed farther out than that
+ * would crash it. Such a ray is not traced: it hits nothing (render/prepare.c refuses a mesh
+ * vertex outside the same range). */
+static const float LC_ACCEL_COORD_MAX = 1.844e18f;
+
+static bool in_range(float x)
+{
+    return fabsf(x) <= LC_ACCEL_COORD_MAX; /* false for NaN and ±inf too */
+}
+
 static bool ray_ok(lc_vec3 o, lc_vec3 d)
 {
-    return isfinite(o.x) && isfinite(o.y) && isfinite(o.z) && isfinite(d.x) && isfinite(d.y) &&
-           isfinite(d.z) && (d.x != 0.0f || d.y != 0.0f || d.z != 0.0f);
+    return in_range(o.x) && in_range(o.y) && in_range(o.z) && in_range(d.x) && in_range(d.y) &&
+           in_range(d.z) && (d.x != 0.0f || d.y != 0.0f || d.z != 0.0f);
 }
 
 static lc_vec3 vertex(const accel_mesh *m, uint32_t i)

@@ -1,6 +1,7 @@
 /* Scene → render state: meshes to world space, the accelerator, camera, lamps, OSA. */
 #include "render/prepare.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,6 +67,22 @@ static lc_status build_inline(const lc_scene_mesh *src, lc_mesh *out, lc_diag *d
     return st;
 }
 
+/* Embree silently drops a primitive with a world coordinate beyond ±1.844e18 (FLT_LARGE in
+ * its primitive bounds checks), so such a mesh would vanish from the image: refuse it. */
+static lc_status check_coordinate_range(const lc_mesh *m, lc_diag *diag)
+{
+    const float max = 1.844e18f;
+    for (uint32_t i = 0; i < m->vertex_count; i++) {
+        const float *p = m->positions + 3 * (size_t)i;
+        if (fabsf(p[0]) > max || fabsf(p[1]) > max || fabsf(p[2]) > max)
+            return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                               "vertex %u is at (%g, %g, %g) in world space; expected every "
+                               "coordinate within -1.844e18..1.844e18 (the ray library's range)",
+                               (unsigned)i, (double)p[0], (double)p[1], (double)p[2]);
+    }
+    return LC_OK;
+}
+
 static lc_status build_mesh(const lc_scene *scene, int index, lc_render_mesh *rm, lc_diag *diag)
 {
     const lc_object *obj = &scene->objects[index];
@@ -87,6 +104,8 @@ static lc_status build_mesh(const lc_scene *scene, int index, lc_render_mesh *rm
                                      obj->has_look_at, obj->look_at, &m, diag);
     if (st == LC_OK)
         st = lc_mesh_finalize(&rm->mesh, &m, obj->use_smooth, diag);
+    if (st == LC_OK)
+        st = check_coordinate_range(&rm->mesh, diag);
     if (st != LC_OK) {
         lc_mesh_free(&rm->mesh);
         return mesh_error(scene, index, obj, st, diag);
