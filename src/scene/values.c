@@ -212,7 +212,16 @@ bool lc_read_float(lc_load_ctx *c, const lc_yaml_node *node, const char *path, l
         lc_describe(node, got, sizeof got);
         return lc_fail(c, node, path, "expected a number%s; got %s", rt, got);
     }
-    *out = (float)v;
+    /* The range is checked again on the stored float: 1e-46 passes "> 0" as a double but
+     * rounds to 0 (a float denormal such as 1e-40 stays > 0 and is accepted). */
+    float f = (float)v;
+    if ((double)f < range.lo || (double)f > range.hi || (range.lo_open && (double)f == range.lo) ||
+        (range.hi_open && (double)f == range.hi)) {
+        lc_describe(node, got, sizeof got);
+        return lc_fail(c, node, path, "expected a number%s; got %s (%g as a float)", rt, got,
+                       (double)f);
+    }
+    *out = f;
     return true;
 }
 
