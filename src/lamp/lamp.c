@@ -64,8 +64,11 @@ static float falloff_factor(const lc_lamp *lamp, lc_compat compat, float r)
         if (lamp->linear_attenuation > 0.0f)
             v = dist / (dist + lamp->linear_attenuation * r);
         if (lamp->quadratic_attenuation > 0.0f) {
+            /* Dist above ~1.8e19 overflows D² to inf and inf / inf is NaN (so no light);
+             * the factor's limit there is 1. */
             float distkw = dist * dist;
-            v *= distkw / (distkw + lamp->quadratic_attenuation * r * r);
+            if (!isinf(distkw))
+                v *= distkw / (distkw + lamp->quadratic_attenuation * r * r);
         }
         return v;
     }
