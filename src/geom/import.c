@@ -83,6 +83,7 @@ typedef struct builder {
     uint32_t *remap;  /* per aiMesh vertex: welded output index */
     uint32_t *table;  /* open-addressing hash over output vertices of the current instance */
     size_t table_cap;
+    const char *path; /* the file, for errors */
 } builder;
 
 static bool grow(void **p, size_t *cap, size_t need, size_t elem)
@@ -138,16 +139,16 @@ static lc_status add_instance(builder *b, const struct aiMesh *am, const affine 
         const struct aiVector3D *v = &am->mVertices[i];
         if (!isfinite(v->x) || !isfinite(v->y) || !isfinite(v->z))
             return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
-                               "mesh \"%s\" vertex %u has a non-finite coordinate",
-                               am->mName.data, i);
+                               "mesh file \"%s\": mesh \"%s\" vertex %u has a non-finite "
+                               "coordinate", b->path, am->mName.data, i);
         float p[3];
         for (int r = 0; r < 3; r++) {
             double w = t->m[r][0] * v->x + t->m[r][1] * v->y + t->m[r][2] * v->z + t->m[r][3];
             p[r] = (float)w;
             if (!isfinite(p[r]))
                 return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
-                                   "mesh \"%s\" vertex %u is not finite after its node "
-                                   "transform", am->mName.data, i);
+                                   "mesh file \"%s\": mesh \"%s\" vertex %u is not finite "
+                                   "after its node transform", b->path, am->mName.data, i);
         }
         size_t mask = b->table_cap - 1, h = (size_t)hash_pos(p) & mask;
         for (;;) {
@@ -175,8 +176,8 @@ static lc_status add_instance(builder *b, const struct aiMesh *am, const affine 
         for (unsigned c = 0; c < n; c++)
             if (face->mIndices[c] >= am->mNumVertices)
                 return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
-                                   "mesh \"%s\" face %u has a vertex index out of range",
-                                   am->mName.data, f);
+                                   "mesh file \"%s\": mesh \"%s\" face %u has a vertex "
+                                   "index out of range", b->path, am->mName.data, f);
         size_t add = n <= 4 ? 1 : n - 2;
         if ((uint64_t)b->mesh.face_count + add > UINT32_MAX / 4)
             return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
@@ -280,6 +281,7 @@ lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
     }
     builder b;
     memset(&b, 0, sizeof b);
+    b.path = path;
     lc_status st = LC_OK;
     affine axes = axis_conversion(path, scene);
     if (scene->mRootNode)
