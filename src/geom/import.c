@@ -231,16 +231,12 @@ static lc_status walk(builder *b, const struct aiScene *scene, const struct aiNo
 /* assimp 5.2's PLY reader runs past the end of its buffer, or loops forever, on a header
  * without an end_header line (found by fuzz_mesh; tests/fuzz/regressions/mesh/ply-*).
  * The PLY format requires that line, so check for it in the first LC_PLY_HEADER_MAX bytes
- * of a file that assimp would read as PLY: named .ply, or of a type assimp does not know by
- * name (it then picks its reader by content) and starting with the magic "ply". */
+ * of any file starting with the magic "ply": whatever its name, assimp falls back to the
+ * PLY reader for it when the reader its extension picks fails. */
 enum { LC_PLY_HEADER_MAX = 1 << 16 };
 
 static lc_status check_ply_header(const char *path, FILE *fp, lc_diag *diag)
 {
-    const char *dot = strrchr(path, '.');
-    bool named_ply = ends_with(path, ".ply");
-    if (!named_ply && dot && aiIsExtensionSupported(dot))
-        return LC_OK;
     char *head = malloc(LC_PLY_HEADER_MAX);
     if (!head)
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");

@@ -4,6 +4,9 @@ lc_test(fuzz_regressions fuzz/test_fuzz_regressions.c fuzz lc_scene lc_geom)
 target_sources(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fuzz_scene.c
                ${CMAKE_CURRENT_LIST_DIR}/fuzz_set.c ${CMAKE_CURRENT_LIST_DIR}/fuzz_mesh.c)
 target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+# assimp's own leaks on malformed files are not ours (lsan.supp says which).
+set_property(TEST fuzz_regressions APPEND PROPERTY ENVIRONMENT
+             "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp:print_suppressions=0")
 
 # The libFuzzer targets, configured by tests/fuzz/run.sh: clang, -DLC_FUZZ=ON and every
 # library compiled with -fsanitize=fuzzer-no-link,address,undefined (CMAKE_C_FLAGS).

@@ -25,6 +25,7 @@ cmake --build "$build" --target fuzz_scene fuzz_set fuzz_mesh -j "${JOBS:-2}" >"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0
 mkdir -p "$build/artifacts"
 failed=""
 # target kind max_len dictionary
