@@ -1,0 +1,1 @@
+lc_test(pathological analytic/test_pathological.c analytic lc_render)
