@@ -48,8 +48,11 @@ for spec in "scene 16384 scene.dict" "set 4096 scene.dict" "mesh 16384 mesh.dict
     failed="$failed $kind"
   fi
 done
+nfailed=$(echo $failed | wc -w)
 if [ -n "$failed" ]; then
   echo "fuzz: failed:$failed (inputs in $build/artifacts/)" >&2
+  echo "fuzz: $((3 - nfailed)) passed, $nfailed failed"
   exit 1
 fi
 echo "fuzz: no crash, timeout or leak in $seconds s per target"
+echo "fuzz: 3 passed, 0 failed"
