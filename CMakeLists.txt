@@ -12,6 +12,16 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LC_WERROR "Treat warnings as errors" OFF)
+# Link-time optimisation in optimised builds: the hot shadow loop calls across layers
+# (lamp → qmc → accel), which only LTO can inline.
+option(LC_LTO "Link-time optimisation for optimised builds" ON)
+if(LC_LTO AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT LC_IPO_OK OUTPUT LC_IPO_MSG LANGUAGES C)
+  if(LC_IPO_OK)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
 option(LC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 set(LC_WARNINGS -Wall -Wextra -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes> $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>

@@ -386,7 +386,15 @@ static void init_occlusion(occlusion_context *c, const lc_accel *a, const lc_acc
 /* Embree accepts t ≤ tfar; the largest float below tfar makes the far end open. */
 static float open_tfar(float tfar)
 {
-    return nextafterf(tfar, 0.0f);
+    /* nextafterf(tfar, 0) for a positive finite tfar: the float one ulp below, i.e. its bit
+     * pattern minus one (no libm call on the hot path). */
+    if (!(tfar > 0.0f) || !isfinite(tfar))
+        return nextafterf(tfar, 0.0f);
+    uint32_t bits;
+    memcpy(&bits, &tfar, sizeof bits);
+    bits--;
+    memcpy(&tfar, &bits, sizeof bits);
+    return tfar;
 }
 
 bool lc_accel_occluded(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, float tfar,

@@ -53,7 +53,7 @@ static void lc_shadow_basis(const lc_shadow_query *q, lc_vec3 start, lc_vec3 *ru
 static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 *end)
 {
     const lc_shadow_query *q = g->q;
-    uint32_t o = j % q->origin_count;
+    uint32_t o = q->origin_count == 1 ? 0 : j % q->origin_count;
     *start = q->origins[o];
     *end = q->lamp_position;
     if (!g->disc) return;

@@ -58,8 +58,14 @@ lc_qmc_point lc_qmc_hammersley_offset(const lc_rng_key *key)
 lc_qmc_point lc_qmc_hammersley_sample(uint32_t k, uint32_t n, lc_qmc_point offset)
 {
     lc_qmc_point p = lc_qmc_hammersley_point(k, n);
-    p.u = fmod(p.u + offset.u, 1.0);
-    p.v = fmod(p.v + offset.v, 1.0);
+    /* fmod(p + o, 1) without the libm call: both terms lie in [0, 1), so the sum lies in
+     * [0, 2) and subtracting 1 is exact (Sterbenz) — the same bits as fmod. */
+    p.u += offset.u;
+    p.v += offset.v;
+    if (p.u >= 1.0)
+        p.u -= 1.0;
+    if (p.v >= 1.0)
+        p.v -= 1.0;
     return p;
 }
 
@@ -117,9 +123,14 @@ lc_qmc_disc lc_qmc_sample_disc(lc_qmc_point s, float soft_size)
      * the disc because the area within radius ρ grows as ρ². */
     float phi = (float)(s.u * 2.0 * LC_QMC_PI);
     float rho = (float)sqrt(s.v);
+    /* BI took the double cos and sin of the float angle; single precision differs by about
+     * one float ulp (1e-7 relative), far below any sampling noise, at a fifth of the cost
+     * (libm's double sincos was a fifth of a 256-ray render, docs/performance.md). */
+    float c = cosf(phi), sn = sinf(phi); /* GCC fuses the pair into one sincosf call */
+    float scale = rho * soft_size * 0.5f;
     lc_qmc_disc d;
-    d.dx = (float)(cos((double)phi) * (double)rho * (double)soft_size / 2.0);
-    d.dy = (float)(sin((double)phi) * (double)rho * (double)soft_size / 2.0);
+    d.dx = c * scale;
+    d.dy = sn * scale;
     return d;
 }
 
