@@ -28,5 +28,8 @@ if(NOT LC_VALGRIND_INNER AND NOT LC_SANITIZE AND NOT LC_FUZZ)
   add_test(NAME valgrind
     COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh ${lc_vg_dir}/lucerna
             ${PROJECT_SOURCE_DIR}/examples/receding-spheres.yaml ${CMAKE_CURRENT_BINARY_DIR}/valgrind-out)
-  set_tests_properties(valgrind PROPERTIES LABELS valgrind TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # RUN_SERIAL: memcheck keeps a core busy for half a minute, enough to push the timing checks
+  # of other tests (the cli test's "interrupt stops within a second") over their limits.
+  set_tests_properties(valgrind PROPERTIES LABELS valgrind TIMEOUT 600 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
 endif()
