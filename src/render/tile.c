@@ -270,18 +270,35 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
     const lc_osa_pattern *osa = &state->osa;
     hit_group groups[LC_OSA_MAX];
     int ng = 0;
+    /* The pixel's samples go as one coherent packet over the union of their clip intervals;
+     * a lane whose closest hit lies before its own clip start is traced again alone (one
+     * past its own clip end is a miss: nothing nearer was hit). */
+    lc_vec3 org[LC_OSA_MAX], dir[LC_OSA_MAX];
+    float tmin[LC_OSA_MAX], tmax[LC_OSA_MAX], t0 = INFINITY, t1 = 0.0f;
     for (int s = 0; s < osa->count; s++) {
         float xs, ys;
         lc_camera_sample_position(&state->camera, sx, sy, osa->jit[s][0], osa->jit[s][1], &xs, &ys);
-        lc_accel_hit hit;
-        if (!trace(state, xs, ys, &hit))
+        lc_camera_ray ray;
+        lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
+        org[s] = ray.origin, dir[s] = ray.dir, tmin[s] = ray.t_min, tmax[s] = ray.t_max;
+        t0 = fminf(t0, ray.t_min);
+        t1 = fmaxf(t1, ray.t_max);
+    }
+    lc_accel_hit hits[LC_OSA_MAX];
+    uint32_t hit_mask = lc_accel_intersect16(state->accel, (uint32_t)osa->count, org, dir, t0, t1, hits);
+    for (int s = 0; s < osa->count; s++) {
+        if (!(hit_mask & (1u << s)) || hits[s].t > tmax[s])
             continue;
+        if (!(hits[s].t > tmin[s]) &&
+            !lc_accel_intersect(state->accel, org[s], dir[s], tmin[s], tmax[s], &hits[s]))
+            continue;
+        const lc_accel_hit *hit = &hits[s];
         int g = 0;
-        while (g < ng && !(groups[g].hit.mesh == hit.mesh && groups[g].hit.face == hit.face &&
-                           groups[g].hit.triangle == hit.triangle))
+        while (g < ng && !(groups[g].hit.mesh == hit->mesh && groups[g].hit.face == hit->face &&
+                           groups[g].hit.triangle == hit->triangle))
             g++;
         if (g == ng) {
-            groups[ng].hit = hit;
+            groups[ng].hit = *hit;
             groups[ng++].mask = 0;
         }
         groups[g].mask |= 1u << s;
