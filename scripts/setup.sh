@@ -2,9 +2,9 @@
 # Installs the Debian 12 packages Lucerna needs to build and test, if any is missing.
 # As root it runs apt-get; otherwise it prints the exact command to run.
 set -eu
-PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev"
+PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
-PACKAGES="$PACKAGES clang libclang-rt-14-dev"
+PACKAGES="$PACKAGES clang libclang-rt-14-dev valgrind"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
