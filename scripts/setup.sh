@@ -4,7 +4,7 @@
 set -eu
 PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
-PACKAGES="$PACKAGES clang libclang-rt-14-dev valgrind"
+PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
