@@ -252,15 +252,16 @@ size_t lc_accel_memory_bytes(const lc_accel *accel)
  * vertex outside the same range). */
 static const float LC_ACCEL_COORD_MAX = 1.844e18f;
 
-static bool in_range(float x)
+static inline bool in_range(float x)
 {
     return fabsf(x) <= LC_ACCEL_COORD_MAX; /* false for NaN and ±inf too */
 }
 
-static bool ray_ok(lc_vec3 o, lc_vec3 d)
+/* Branch-free (`&`, not `&&`): it runs for every lane of every packet. */
+static inline bool ray_ok(lc_vec3 o, lc_vec3 d)
 {
-    return in_range(o.x) && in_range(o.y) && in_range(o.z) && in_range(d.x) && in_range(d.y) &&
-           in_range(d.z) && (d.x != 0.0f || d.y != 0.0f || d.z != 0.0f);
+    return in_range(o.x) & in_range(o.y) & in_range(o.z) & in_range(d.x) & in_range(d.y) &
+           in_range(d.z) & ((d.x != 0.0f) | (d.y != 0.0f) | (d.z != 0.0f));
 }
 
 static lc_vec3 vertex(const accel_mesh *m, uint32_t i)

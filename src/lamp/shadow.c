@@ -80,28 +80,34 @@ static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 
 static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_t *blocked,
                             lc_shadow_occluded_fn occluded, void *ctx)
 {
-    lc_vec3 org[LC_SHADOW_BATCH], dir[LC_SHADOW_BATCH];
-    float tfar[LC_SHADOW_BATCH];
+    lc_vec3 start[LC_SHADOW_BATCH], end[LC_SHADOW_BATCH], org[LC_SHADOW_BATCH], dir[LC_SHADOW_BATCH];
+    float len2[LC_SHADOW_BATCH], len[LC_SHADOW_BATCH], tfar[LC_SHADOW_BATCH];
     uint32_t idx[LC_SHADOW_BATCH];
-    uint32_t j = from;
-    while (j < to) {
+    for (uint32_t j = from; j < to;) {
+        uint32_t n = to - j < LC_SHADOW_BATCH ? to - j : LC_SHADOW_BATCH;
+        /* Generate the batch first, then normalise it in straight loops the compiler can
+         * vectorise (sqrt and divide were the latency of the whole estimator). */
+        for (uint32_t l = 0; l < n; l++)
+            lc_shadow_ray(g, j + l, &start[l], &end[l]);
+        for (uint32_t l = 0; l < n; l++) {
+            lc_vec3 d = lc_v3_sub(end[l], start[l]);
+            dir[l] = d;
+            len2[l] = lc_v3_dot(d, d);
+        }
+        for (uint32_t l = 0; l < n; l++)
+            len[l] = sqrtf(len2[l]);
         uint32_t lanes = 0;
-        for (; j < to && lanes < LC_SHADOW_BATCH; j++) {
-            lc_vec3 start, end;
-            lc_shadow_ray(g, j, &start, &end);
-            lc_vec3 d = lc_v3_sub(end, start);
-            float len2 = lc_v3_dot(d, d);
-            if (!(len2 > 1e-35f)) {
-                blocked[j] = 0;
+        for (uint32_t l = 0; l < n; l++) {
+            if (!(len2[l] > 1e-35f)) { /* the origin is the sample point: nothing between */
+                blocked[j + l] = 0;
                 continue;
             }
-            float len = sqrtf(len2);
-            org[lanes] = start;
-            dir[lanes] = lc_v3_scale(d, 1.0f / len);
-            tfar[lanes] = len;
-            idx[lanes] = j;
-            lanes++;
+            org[lanes] = start[l];
+            dir[lanes] = lc_v3_scale(dir[l], 1.0f / len[l]);
+            tfar[lanes] = len[l];
+            idx[lanes++] = j + l;
         }
+        j += n;
         if (lanes == 0) continue;
         uint32_t mask = occluded(ctx, lanes, org, dir, tfar);
         for (uint32_t l = 0; l < lanes; l++) blocked[idx[l]] = (uint8_t)((mask >> l) & 1u);
