@@ -11,44 +11,20 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "render_check.h"
 #include "io/image.h"
 #include "lucerna/render.h"
 #include "lucerna/scene.h"
 
 static lc_scene *load_text(const char *label, const char *text, const char *const *sets, int n)
 {
-    lc_scene *scene = NULL;
-    lc_diag diag;
-    lc_diag_init(&diag);
-    char buf[2048];
-    if (lc_scene_load_string(text, "more.yaml", sets, n, &scene, &diag) != LC_OK) {
-        fprintf(stderr, "%s: %s\n", label, lc_diag_format(&diag, buf, sizeof buf));
-        CHECK(0);
-        return NULL;
-    }
-    return scene;
+    return lc_check_load(label, "more.yaml", text, sets, n);
 }
 
 /* Renders with `threads` threads, optionally a region; NULL on failure (counted). */
 static lc_image *render(const char *label, const lc_scene *scene, int threads, const int *region)
 {
-    lc_render_options opt;
-    lc_render_options_init(&opt);
-    opt.threads = threads;
-    if (region) {
-        opt.use_region = true;
-        memcpy(opt.region, region, sizeof opt.region);
-    }
-    lc_image *img = NULL;
-    lc_diag diag;
-    lc_diag_init(&diag);
-    char buf[2048];
-    if (lc_render(scene, &opt, &img, NULL, &diag) != LC_OK) {
-        fprintf(stderr, "%s: %s\n", label, lc_diag_format(&diag, buf, sizeof buf));
-        CHECK(0);
-        return NULL;
-    }
-    return img;
+    return lc_check_render(label, scene, threads, region, NULL);
 }
 
 /* ---- 1. a lamp at the centre of a diffuse sphere, seen from the centre ---- */

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "render_check.h"
 #include "lucerna/render.h"
 #include "lucerna/scene.h"
 
@@ -48,16 +49,7 @@ static const double SQ_COL[3] = {0.3, 0.9, 0.6}, SQ_REF = 0.7;
 
 static lc_scene *load(const char *label, const char *text, const char *const *sets, int n)
 {
-    lc_scene *scene = NULL;
-    lc_diag diag;
-    lc_diag_init(&diag);
-    char buf[2048];
-    if (lc_scene_load_string(text, "shadows.yaml", sets, n, &scene, &diag) != LC_OK) {
-        fprintf(stderr, "%s: %s\n", label, lc_diag_format(&diag, buf, sizeof buf));
-        CHECK(0);
-        return NULL;
-    }
-    return scene;
+    return lc_check_load(label, "shadows.yaml", text, sets, n);
 }
 
 /* Loads and renders; NULL on failure (counted). stats may be NULL, region NULL = whole frame.
@@ -68,22 +60,7 @@ static lc_image *render_keep(const char *label, const char *text, const char *co
     lc_scene *scene = load(label, text, sets, n);
     if (!scene)
         return NULL;
-    lc_render_options opt;
-    lc_render_options_init(&opt);
-    opt.threads = 2;
-    if (region) {
-        opt.use_region = true;
-        memcpy(opt.region, region, sizeof opt.region);
-    }
-    lc_image *img = NULL;
-    lc_diag diag;
-    lc_diag_init(&diag);
-    char buf[2048];
-    if (lc_render(scene, &opt, &img, stats, &diag) != LC_OK) {
-        fprintf(stderr, "%s: %s\n", label, lc_diag_format(&diag, buf, sizeof buf));
-        CHECK(0);
-        img = NULL;
-    }
+    lc_image *img = lc_check_render(label, scene, 2, region, stats);
     if (keep)
         *keep = scene;
     else
