@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -228,32 +229,116 @@ static lc_status walk(builder *b, const struct aiScene *scene, const struct aiNo
     return LC_OK;
 }
 
-/* assimp 5.2's PLY reader runs past the end of its buffer, or loops forever, on a header
- * without an end_header line (found by fuzz_mesh; tests/fuzz/regressions/mesh/ply-*).
- * The PLY format requires that line, so check for it in the first LC_PLY_HEADER_MAX bytes
- * of any file starting with the magic "ply": whatever its name, assimp falls back to the
- * PLY reader for it when the reader its extension picks fails. */
-enum { LC_PLY_HEADER_MAX = 1 << 16 };
+/* Checks, before assimp 5.2 reads a file, what its readers get wrong (found by fuzz_mesh;
+ * tests/fuzz/regressions/mesh/), in the first LC_MESH_HEADER_MAX bytes of any file whose
+ * content or name says PLY or OFF: whatever its name, assimp falls back to the reader its
+ * content suggests when the one its extension picks fails.
+ *   - PLY: a header without an end_header line makes the reader run past its buffer or loop
+ *     forever; the format requires that line.
+ *   - PLY and OFF: the readers allocate what the header declares before reading it (OFF
+ *     "5 288888888888" asks for gigabytes), so no element count may exceed the file's size
+ *     in bytes; every element of a real file takes at least one byte. */
+enum { LC_MESH_HEADER_MAX = 1 << 16 };
 
-static lc_status check_ply_header(const char *path, FILE *fp, lc_diag *diag)
+static bool starts_with_nocase(const char *s, size_t n, const char *word)
 {
-    char *head = malloc(LC_PLY_HEADER_MAX);
+    size_t k = strlen(word);
+    if (n < k)
+        return false;
+    for (size_t i = 0; i < k; i++) {
+        char c = s[i];
+        if (c >= 'A' && c <= 'Z')
+            c = (char)(c - 'A' + 'a');
+        if (c != word[i])
+            return false;
+    }
+    return true;
+}
+
+/* The first unsigned integer at or after *p (skipping blanks, line breaks and # comments);
+ * false if something else comes first. */
+static bool next_count(const char **p, const char *end, unsigned long long *out)
+{
+    const char *s = *p;
+    for (;;) {
+        while (s < end && (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n'))
+            s++;
+        if (s < end && *s == '#') {
+            while (s < end && *s != '\n')
+                s++;
+            continue;
+        }
+        break;
+    }
+    if (s == end || *s < '0' || *s > '9')
+        return false;
+    unsigned long long v = 0;
+    while (s < end && *s >= '0' && *s <= '9') {
+        unsigned d = (unsigned)(*s++ - '0');
+        v = v > (ULLONG_MAX - d) / 10 ? ULLONG_MAX : v * 10 + d;
+    }
+    *p = s;
+    *out = v;
+    return true;
+}
+
+static lc_status too_many(const char *path, const char *format, unsigned long long count,
+                          long size, lc_diag *diag)
+{
+    return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                       "cannot import mesh file \"%s\": its %s header declares %llu elements, "
+                       "more than its %ld bytes can hold", path, format, count, size);
+}
+
+static lc_status check_header(const char *path, FILE *fp, lc_diag *diag)
+{
+    char *head = malloc(LC_MESH_HEADER_MAX);
     if (!head)
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    size_t n = fread(head, 1, LC_PLY_HEADER_MAX, fp);
-    bool ply = n >= 3 && !memcmp(head, "ply", 3), found = false;
-    for (size_t i = 0; ply && !found && i + 11 <= n; i++) {
-        if (head[i] != '\n' || memcmp(head + i + 1, "end_header", 10) != 0)
-            continue;
-        char next = i + 11 < n ? head[i + 11] : '\n';
-        found = next == '\n' || next == '\r' || next == ' ' || next == '\t';
+    size_t n = fread(head, 1, LC_MESH_HEADER_MAX, fp);
+    long size = fseek(fp, 0, SEEK_END) == 0 ? ftell(fp) : -1;
+    const char *end = head + n;
+    lc_status st = LC_OK;
+    if (n >= 3 && !memcmp(head, "ply", 3)) {
+        bool found = false;
+        for (size_t i = 0; !found && i + 11 <= n && st == LC_OK; i++) {
+            if (head[i] != '\n')
+                continue;
+            const char *line = head + i + 1;
+            if ((size_t)(end - line) >= 10 && !memcmp(line, "end_header", 10)) {
+                char next = line + 10 < end ? line[10] : '\n';
+                found = next == '\n' || next == '\r' || next == ' ' || next == '\t';
+            } else if ((size_t)(end - line) > 8 && !memcmp(line, "element ", 8)) {
+                /* element NAME COUNT */
+                const char *s = line + 8;
+                while (s < end && *s == ' ')
+                    s++;
+                while (s < end && *s != ' ' && *s != '\t' && *s != '\n' && *s != '\r')
+                    s++;
+                unsigned long long count;
+                if (s < end && (*s == ' ' || *s == '\t') && next_count(&s, end, &count) &&
+                    size >= 0 && count > (unsigned long long)size)
+                    st = too_many(path, "PLY", count, size, diag);
+            }
+        }
+        if (st == LC_OK && !found)
+            st = lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                             "cannot import mesh file \"%s\": its PLY header has no "
+                             "end_header line in its first %d KiB", path,
+                             LC_MESH_HEADER_MAX / 1024);
+    } else if (ends_with(path, ".off") || starts_with_nocase(head, n, "off") ||
+               starts_with_nocase(head, n, "coff") || starts_with_nocase(head, n, "noff")) {
+        /* [C][N]OFF, then the vertex and face counts (on the same line or the next). */
+        const char *s = head;
+        while (s < end && ((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z')))
+            s++;
+        unsigned long long vertices, faces;
+        if (next_count(&s, end, &vertices) && next_count(&s, end, &faces) && size >= 0 &&
+            (vertices > (unsigned long long)size || faces > (unsigned long long)size))
+            st = too_many(path, "OFF", vertices > faces ? vertices : faces, size, diag);
     }
     free(head);
-    if (ply && !found)
-        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
-                           "cannot import mesh file \"%s\": its PLY header has no end_header "
-                           "line in its first %d KiB", path, LC_PLY_HEADER_MAX / 1024);
-    return LC_OK;
+    return st;
 }
 
 lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
@@ -263,7 +348,7 @@ lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
     if (!fp)
         return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
                            "cannot open mesh file \"%s\": %s", path, strerror(errno));
-    lc_status pre = check_ply_header(path, fp, diag);
+    lc_status pre = check_header(path, fp, diag);
     fclose(fp);
     if (pre != LC_OK)
         return pre;
