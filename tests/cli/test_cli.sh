@@ -190,6 +190,25 @@ expect_rc 0 "render --threads 1"
 run render "$PLANE" --set render.use_antialiasing=true --threads 2 -o t2.png
 expect_rc 0 "render --threads 2"
 check "--threads 1 and 2 give the same file" cmp -s t1.png t2.png
+# Thread bounds: --threads takes 0 (all cores) to 1024; render.threads any count >= 0, at
+# most 1024 (and never more than there are tiles) being used.
+for bad in -1 1025 abc 2.5; do
+    run render "$PLANE" --threads "$bad" -o tb.png
+    expect_rc 2 "render --threads $bad"
+    err_has "threads" "render --threads $bad"
+done
+check "a bad --threads writes no file" [ ! -e tb.png ]
+run render "$PLANE" --set render.use_antialiasing=true --threads 0 -o t0.png
+expect_rc 0 "render --threads 0 (all cores)"
+check "--threads 0 gives the same file" cmp -s t1.png t0.png
+run render "$PLANE" --set render.threads=-1 -o tb.png
+expect_rc 2 "render.threads=-1"
+err_has "^--set:1:" "render.threads=-1"
+run render "$PLANE" --set render.threads=100000 --stats - -o tb.png
+expect_rc 0 "render.threads=100000"
+check "render.threads=100000 uses at most 1024 threads" \
+    [ "$(sed -n 's/.*"threads": \([0-9]*\).*/\1/p' "$T/out")" -le 1024 ]
+rm -f t0.png tb.png
 rm -f ./*.png ./*.pfm ./*.exr
 
 # A scene error: exit 2, a file:line:column diagnostic, and no file (nor a temporary one).
