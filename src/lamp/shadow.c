@@ -12,6 +12,11 @@ typedef struct lc_shadow_gen {
     float soft_size;
     lc_qmc_point offset;
     lc_qmc_halton_state halton_state;
+    /* Constant QMC: the disc angle of sample k is 2π·frac(k/max + offset.u), so its cosine
+     * and sine follow by rotating (cos, sin)(2π·offset.u) by 2π/max per sample, in double
+     * (no sincos per ray; the error after 256 steps is ~1e-14, far below float). */
+    uint32_t rot_next;          /* the sample index (rot_c, rot_s) belong to */
+    double rot_c, rot_s, step_c, step_s;
     uint32_t basis_count; /* origins whose (ru, rv) are cached below */
     lc_vec3 ru[LC_SHADOW_BATCH], rv[LC_SHADOW_BATCH];
     uint32_t traced;  /* lanes handed to the callback */
@@ -58,8 +63,23 @@ static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 
     *end = q->lamp_position;
     if (!g->disc) return;
 
-    lc_qmc_point s = g->halton ? lc_qmc_halton_next(&g->halton_state)
-                               : lc_qmc_hammersley_sample(j, g->max, g->offset);
+    lc_qmc_disc d;
+    if (g->halton) {
+        d = lc_qmc_sample_disc(lc_qmc_halton_next(&g->halton_state), g->soft_size);
+    } else {
+        lc_qmc_point p = lc_qmc_hammersley_sample(j, g->max, g->offset);
+        if (j != g->rot_next) { /* out of sequence: start the rotation at this sample */
+            double a = 2.0 * 3.14159265358979323846 * p.u;
+            g->rot_c = cos(a), g->rot_s = sin(a);
+        }
+        float scale = (float)sqrt(p.v) * g->soft_size * 0.5f;
+        d.dx = (float)g->rot_c * scale;
+        d.dy = (float)g->rot_s * scale;
+        double c = g->rot_c * g->step_c - g->rot_s * g->step_s;
+        g->rot_s = g->rot_s * g->step_c + g->rot_c * g->step_s;
+        g->rot_c = c;
+        g->rot_next = j + 1;
+    }
     lc_vec3 ru, rv;
     if (o < g->basis_count) {
         ru = g->ru[o];
@@ -67,7 +87,6 @@ static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 
     } else {
         lc_shadow_basis(q, *start, &ru, &rv);
     }
-    lc_qmc_disc d = lc_qmc_sample_disc(s, g->soft_size);
     /* BI forms the tangent-plane offset first, then adds it to the lamp position. */
     lc_vec3 off = lc_v3(d.dx * ru.x + d.dy * rv.x, d.dx * ru.y + d.dy * rv.y,
                         d.dx * ru.z + d.dy * rv.z);
@@ -141,7 +160,11 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
     g.basis_count = 0;
     if (g.disc) {
         if (g.halton) lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
-        else g.offset = lc_qmc_hammersley_offset(&query->key);
+        else {
+            g.offset = lc_qmc_hammersley_offset(&query->key);
+            double a = 2.0 * 3.14159265358979323846 * g.offset.u, step = 2.0 * 3.14159265358979323846 / g.max;
+            g.rot_next = 0, g.rot_c = cos(a), g.rot_s = sin(a), g.step_c = cos(step), g.step_s = sin(step);
+        }
         uint32_t nb = query->origin_count < g.max ? query->origin_count : g.max;
         if (nb > LC_SHADOW_BATCH) nb = LC_SHADOW_BATCH;
         for (uint32_t o = 0; o < nb; o++)
