@@ -66,6 +66,8 @@ void lc_render_options_init(lc_render_options *options);
  * LC_ERROR_NOMEM, LC_ERROR_INTERNAL (the ray library failed), LC_ERROR_INTERRUPTED when
  * *options->cancel became nonzero. *out is NULL on any error, except LC_ERROR_INTERRUPTED
  * with options->keep_partial, where it holds the partial image (stats are not filled).
+ * Mesh files are imported in a forked child process (so that a crash of the importer on a
+ * damaged file is an error, not a crash of the caller).
  * Thread safety: concurrent renders of the same scene are safe. */
 lc_status lc_render(const lc_scene *scene, const lc_render_options *options, lc_image **out,
                     lc_render_stats *stats, lc_diag *diag);

@@ -4,6 +4,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <errno.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -235,9 +239,10 @@ static lc_status walk(builder *b, const struct aiScene *scene, const struct aiNo
  * content suggests when the one its extension picks fails.
  *   - PLY: a header without an end_header line makes the reader run past its buffer or loop
  *     forever; the format requires that line.
- *   - PLY and OFF: the readers allocate what the header declares before reading it (OFF
- *     "5 288888888888" asks for gigabytes), so no element count may exceed the file's size
- *     in bytes; every element of a real file takes at least one byte. */
+ *   - PLY: the reader allocates what the header declares before reading it, so no element
+ *     count may exceed the file's size in bytes; every element of a real file takes at
+ *     least one byte.
+ *   - OFF: not read at all (see below). */
 enum { LC_MESH_HEADER_MAX = 1 << 16 };
 
 static bool starts_with_nocase(const char *s, size_t n, const char *word)
@@ -328,20 +333,19 @@ static lc_status check_header(const char *path, FILE *fp, lc_diag *diag)
                              LC_MESH_HEADER_MAX / 1024);
     } else if (ends_with(path, ".off") || starts_with_nocase(head, n, "off") ||
                starts_with_nocase(head, n, "coff") || starts_with_nocase(head, n, "noff")) {
-        /* [C][N]OFF, then the vertex and face counts (on the same line or the next). */
-        const char *s = head;
-        while (s < end && ((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z')))
-            s++;
-        unsigned long long vertices, faces;
-        if (next_count(&s, end, &vertices) && next_count(&s, end, &faces) && size >= 0 &&
-            (vertices > (unsigned long long)size || faces > (unsigned long long)size))
-            st = too_many(path, "OFF", vertices > faces ? vertices : faces, size, diag);
+        /* assimp 5.2's OFF reader reads out of bounds on malformed files (a vertex line with
+         * too few numbers shifts every later line; fuzz_mesh, regressions/mesh/off-*), and
+         * guarding every such case would mean parsing OFF ourselves: OFF is not read. */
+        st = lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                         "cannot import mesh file \"%s\": OFF files are not supported "
+                         "(convert it to OBJ or PLY)", path);
     }
     free(head);
     return st;
 }
 
-lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
+/* The import proper, in this process. */
+static lc_status import_here(const char *path, lc_mesh *out, lc_diag *diag)
 {
     memset(out, 0, sizeof *out);
     FILE *fp = fopen(path, "rb");
@@ -392,5 +396,125 @@ lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
     }
     *out = b.mesh;
+    return LC_OK;
+}
+
+/* assimp's readers are C++ we cannot fix, and fuzzing keeps finding inputs that make them
+ * read out of bounds, corrupt the heap or loop (tests/fuzz/regressions/mesh/). So the import
+ * runs in a child process: a crash or a hang there becomes an import error here, never a
+ * crash of the renderer. The child sends back a result header, then the arrays, through a
+ * pipe; the parent reads while the child writes, so any size goes through. */
+enum { LC_IMPORT_SECONDS = 120 };
+
+typedef struct import_result {
+    int32_t status;
+    uint32_t vertex_count, face_count;
+    char message[LC_DIAG_MESSAGE_MAX];
+} import_result;
+
+static bool write_all(int fd, const void *data, size_t size)
+{
+    const char *p = data;
+    while (size > 0) {
+        ssize_t n = write(fd, p, size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return false;
+        p += n, size -= (size_t)n;
+    }
+    return true;
+}
+
+static bool read_all(int fd, void *data, size_t size)
+{
+    char *p = data;
+    while (size > 0) {
+        ssize_t n = read(fd, p, size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return false;
+        p += n, size -= (size_t)n;
+    }
+    return true;
+}
+
+static void import_child(const char *path, int fd)
+{
+    alarm(LC_IMPORT_SECONDS); /* a reader that loops forever dies by SIGALRM */
+    lc_mesh m;
+    lc_diag d;
+    lc_diag_init(&d);
+    import_result r;
+    memset(&r, 0, sizeof r);
+    r.status = (int32_t)import_here(path, &m, &d);
+    if (r.status == LC_OK)
+        r.vertex_count = m.vertex_count, r.face_count = m.face_count;
+    else
+        snprintf(r.message, sizeof r.message, "%s", d.message);
+    bool ok = write_all(fd, &r, sizeof r);
+    if (ok && r.status == LC_OK)
+        ok = write_all(fd, m.positions, (size_t)m.vertex_count * 3 * sizeof(float)) &&
+             write_all(fd, m.faces, (size_t)m.face_count * 4 * sizeof(uint32_t));
+    _exit(ok ? 0 : 1);
+}
+
+lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag)
+{
+    memset(out, 0, sizeof *out);
+    int fds[2];
+    if (pipe(fds) != 0)
+        return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
+                           "cannot import mesh file \"%s\": pipe: %s", path, strerror(errno));
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        int err = errno;
+        close(fds[0]);
+        close(fds[1]);
+        return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
+                           "cannot import mesh file \"%s\": fork: %s", path, strerror(err));
+    }
+    if (pid == 0) {
+        close(fds[0]);
+        import_child(path, fds[1]);
+    }
+    close(fds[1]);
+    import_result r;
+    bool got = read_all(fds[0], &r, sizeof r);
+    lc_status st = LC_OK;
+    if (got && r.status == LC_OK) {
+        st = lc_mesh_alloc(out, r.vertex_count, r.face_count, diag);
+        if (st == LC_OK && !(read_all(fds[0], out->positions, (size_t)r.vertex_count * 3 * sizeof(float)) &&
+                             read_all(fds[0], out->faces, (size_t)r.face_count * 4 * sizeof(uint32_t))))
+            got = false;
+    }
+    close(fds[0]);
+    int wstatus = 0;
+    while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR)
+        ;
+    if (st != LC_OK) {
+        lc_mesh_free(out);
+        return st;
+    }
+    if (!got || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0) {
+        lc_mesh_free(out);
+        memset(out, 0, sizeof *out);
+        if (WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM)
+            return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                               "cannot import mesh file \"%s\": the importer took more than %d s",
+                               path, LC_IMPORT_SECONDS);
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                           "cannot import mesh file \"%s\": the importer failed on it (%s %d); "
+                           "the file is damaged or not a mesh", path,
+                           WIFSIGNALED(wstatus) ? "signal" : "exit status",
+                           WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : WEXITSTATUS(wstatus));
+    }
+    if (r.status != LC_OK) {
+        lc_mesh_free(out);
+        memset(out, 0, sizeof *out);
+        return lc_diag_set(diag, (lc_status)r.status, NULL, 0, 0, NULL, "%s", r.message);
+    }
     return LC_OK;
 }

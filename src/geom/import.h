@@ -13,11 +13,15 @@
  *     and STL importers share vertices by position/index; assimp does not), so smooth
  *     shading works;
  *   - triangles and quads are kept, n-gons fanned from their first vertex, points and lines
- *     dropped; a file without faces gives an empty mesh (0 vertices, 0 faces).
+ *     dropped; a file without a face is an error;
+ *   - OFF files are refused, and PLY headers checked, before assimp sees them;
+ *   - assimp runs in a forked child process that sends the mesh back through a pipe, so a
+ *     crash of assimp on a damaged file, or a read that takes over 120 s, is an error here,
+ *     never a crash or hang of the caller.
  * Errors (message only; the caller adds file:line:col): LC_ERROR_IO when the file cannot be
- * opened, LC_ERROR_INVALID when assimp cannot import it or a coordinate is NaN or infinite,
- * LC_ERROR_NOMEM. `out` is empty on error. Thread safety: assimp's last-error string is
- * global, so concurrent failing imports may report each other's message. */
+ * opened (or pipe/fork fail), LC_ERROR_INVALID when assimp cannot import it, crashes or hangs
+ * on it, or a coordinate is NaN or infinite, LC_ERROR_NOMEM. `out` is empty on error.
+ * Thread safety: safe concurrently (each import is its own process). */
 lc_status lc_mesh_import_file(const char *path, lc_mesh *out, lc_diag *diag);
 
 #endif

@@ -5,8 +5,14 @@
 # out-of-memory (> 2048 MB); the input that did it is left in build-fuzz/artifacts/ — add it
 # to tests/fuzz/regressions/KIND/ with the fix. New inputs collect in build-fuzz/corpus/;
 # the seeds in tests/fuzz/corpus/ are only read.
+#
+# FUZZ_SEED (default 1) fixes libFuzzer's random seed, so a run is reproducible: CI, on the
+# same or a slower machine, replays a prefix of the mutation sequence that a longer run with
+# the same seed here has already gone through. FUZZ_SEED=0 lets libFuzzer pick a seed, for
+# exploring.
 set -eu
 seconds=${1:-60}
+seed=${FUZZ_SEED:-1}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build-fuzz
 for tool in clang clang++; do
@@ -36,7 +42,7 @@ for spec in "scene 16384 scene.dict" "set 4096 scene.dict" "mesh 16384 mesh.dict
   log=$build/fuzz_$kind.log
   echo "fuzz: $kind for ${seconds} s (log: $log)"
   # From build-fuzz/, so that relative mesh paths in fuzzed scenes stay inside it.
-  if (cd "$build" && ./fuzz_$kind -max_total_time="$seconds" -max_len="$2" -timeout=10 \
+  if (cd "$build" && ./fuzz_$kind -seed="$seed" -max_total_time="$seconds" -max_len="$2" -timeout=10 \
         -rss_limit_mb=2048 -dict="$root/tests/fuzz/$3" -print_final_stats=1 \
         -artifact_prefix="$build/artifacts/$kind-" "$build/corpus/$kind" \
         "$root/tests/fuzz/corpus/$kind" $( [ -d "$root/tests/fuzz/regressions/$kind" ] &&
