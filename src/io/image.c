@@ -274,3 +274,20 @@ lc_status lc_image_read(const char *path, lc_image **out, lc_diag *diag)
                        "cannot read '%s': unknown image format; expected .png, .exr or .pfm",
                        path);
 }
+
+lc_status lc_image_tmp_begin(lc_image_tmpfile *tmp, const char *path, size_t row_bytes,
+                             unsigned char **row, lc_diag *diag)
+{
+    *row = malloc(row_bytes);
+    if (!*row)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, NULL,
+                           "cannot write '%s': out of memory", path);
+    lc_status st = lc_image_tmp_open(tmp, path, diag);
+    if (st == LC_OK)
+        st = lc_image_tmp_stream(tmp, diag);
+    if (st != LC_OK) {
+        free(*row);
+        *row = NULL;
+    }
+    return st;
+}

@@ -146,6 +146,11 @@ lc_status lc_image_tmp_commit(lc_image_tmpfile *tmp, lc_diag *diag);
 /* Closes and removes the temporary file. */
 void lc_image_tmp_abort(lc_image_tmpfile *tmp);
 
+/* The start of a row-by-row writer: a row buffer of `row_bytes` (*row, free it) and the
+ * temporary file beside `path` opened as a stream. On failure nothing is left to free. */
+lc_status lc_image_tmp_begin(lc_image_tmpfile *tmp, const char *path, size_t row_bytes,
+                             unsigned char **row, lc_diag *diag);
+
 /* Fills diag with LC_ERROR_IO, file = `file`, message "cannot <verb> '<file>': <what>" plus
  * ": <strerror(err)>" when err ≠ 0 (what may be NULL), and returns LC_ERROR_IO. */
 lc_status lc_image_io_error(lc_diag *diag, const char *file, const char *verb, const char *what,

@@ -37,18 +37,11 @@ lc_status lc_image_write_pfm(const char *path, const lc_image *image, lc_diag *d
     if (st != LC_OK)
         return st;
     size_t w = (size_t)image->width;
-    unsigned char *row = malloc(w * 12);
-    if (!row)
-        return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, NULL,
-                           "cannot write '%s': out of memory", path);
+    unsigned char *row;
     lc_image_tmpfile tmp;
-    st = lc_image_tmp_open(&tmp, path, diag);
-    if (st == LC_OK)
-        st = lc_image_tmp_stream(&tmp, diag);
-    if (st != LC_OK) {
-        free(row);
+    st = lc_image_tmp_begin(&tmp, path, w * 12, &row, diag);
+    if (st != LC_OK)
         return st;
-    }
     errno = 0;
     int ok = fprintf(tmp.fp, "PF\n%d %d\n-1.0\n", image->width, image->height) > 0;
     /* The bottom row first: PFM rows run from the bottom of the picture up. */

@@ -98,18 +98,11 @@ lc_status lc_image_write_png(const char *path, const lc_image *image,
         return lc_diag_set(diag, LC_ERROR_INVALID, path, 0, 0, NULL,
                            "cannot write '%s': PNG depth must be 8 or 16; got %d", path, o.depth);
 
-    unsigned char *row = malloc((size_t)image->width * 3 * (size_t)(o.depth / 8));
-    if (!row)
-        return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, NULL,
-                           "cannot write '%s': out of memory", path);
+    unsigned char *row;
     lc_image_tmpfile tmp;
-    st = lc_image_tmp_open(&tmp, path, diag);
-    if (st == LC_OK)
-        st = lc_image_tmp_stream(&tmp, diag);
-    if (st != LC_OK) {
-        free(row);
+    st = lc_image_tmp_begin(&tmp, path, (size_t)image->width * 3 * (size_t)(o.depth / 8), &row, diag);
+    if (st != LC_OK)
         return st;
-    }
     png_io io = {tmp.fp, 0, ""};
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &io, png_on_error,
                                               png_on_warning);
