@@ -333,17 +333,26 @@ static bool parse_material(lc_load_ctx *c, const lc_yaml_node *map, const char *
     return ok;
 }
 
+/* A top-level list section ("materials", "objects") of at most `max` items. */
+static bool expect_section_list(lc_load_ctx *c, const lc_yaml_node *seq, const char *what,
+                                size_t max)
+{
+    if (seq->kind != LC_YAML_SEQUENCE) {
+        char got[320];
+        lc_describe(seq, got, sizeof got);
+        return lc_fail(c, seq, what, "expected a list of %s; got %s", what, got);
+    }
+    if (seq->count > max)
+        return lc_fail(c, seq, what, "expected at most %zu %s; got %zu", max, what, seq->count);
+    return true;
+}
+
 static bool parse_materials(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s)
 {
     if (!seq)
         return true;
-    if (seq->kind != LC_YAML_SEQUENCE) {
-        char got[320];
-        lc_describe(seq, got, sizeof got);
-        return lc_fail(c, seq, "materials", "expected a list of materials; got %s", got);
-    }
-    if (seq->count > 65536)
-        return lc_fail(c, seq, "materials", "expected at most 65536 materials; got %zu", seq->count);
+    if (!expect_section_list(c, seq, "materials", 65536))
+        return false;
     s->materials = calloc(seq->count ? seq->count : 1, sizeof *s->materials);
     s->material_names = calloc(seq->count ? seq->count : 1, sizeof *s->material_names);
     if (!s->materials || !s->material_names)
@@ -639,13 +648,8 @@ static bool parse_objects(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s,
 {
     if (!seq)
         return true;
-    if (seq->kind != LC_YAML_SEQUENCE) {
-        char got[320];
-        lc_describe(seq, got, sizeof got);
-        return lc_fail(c, seq, "objects", "expected a list of objects; got %s", got);
-    }
-    if (seq->count > 1000000)
-        return lc_fail(c, seq, "objects", "expected at most 1000000 objects; got %zu", seq->count);
+    if (!expect_section_list(c, seq, "objects", 1000000))
+        return false;
     s->objects = calloc(seq->count ? seq->count : 1, sizeof *s->objects);
     if (!s->objects)
         return lc_fail_nomem(c, seq, "objects");
