@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "text_check.h"
 #include "lucerna/render.h"
 #include "lucerna/scene.h"
 
@@ -57,18 +58,6 @@ static void position_of(const char *text, const char *needle, int *line, int *co
     }
 }
 
-static char *repeat(const char *head, const char *unit, size_t count, const char *tail)
-{
-    size_t hl = strlen(head), ul = strlen(unit), tl = strlen(tail);
-    char *text = malloc(hl + ul * count + tl + 1);
-    if (!text)
-        return NULL;
-    memcpy(text, head, hl);
-    for (size_t i = 0; i < count; i++)
-        memcpy(text + hl + i * ul, unit, ul);
-    memcpy(text + hl + ul * count, tail, tl + 1);
-    return text;
-}
 
 /* base_scene with the first `from` replaced by `to`. */
 static char *edit(const char *text, const char *from, const char *to)
@@ -304,7 +293,7 @@ static void test_nesting(void)
         free(t);
     }
     /* In a --set VALUE the value is its own document: its 65th "[" (column 65) is too deep. */
-    char *v = repeat("world.horizon_color=", "[", 10000, "");
+    char *v = lc_check_repeat("world.horizon_color=", "[", 10000, "");
     const char *sets[] = {v};
     expect_error("--set 10000 [", base_scene, sets, 1, LC_ERROR_INVALID, "--set", 1, 65,
                  "at most 64 levels");
@@ -317,7 +306,7 @@ static void test_big_strings(void)
     lc_image *ref = render_ok("base", base_scene, NULL, 0);
     CHECK(ref && all_finite(ref));
     /* A 10 MB material name, used by the plane: the image does not change. */
-    char *name = repeat("\"", "x", TEN_MB, "\"");
+    char *name = lc_check_repeat("\"", "x", TEN_MB, "\"");
     char *a = name ? edit(base_scene, "{name: m,", "{name: @,") : NULL;
     char *b = a ? edit(a, "material: m,", "material: @,") : NULL;
     char *c1 = b ? edit(b, "@", name) : NULL;
@@ -327,17 +316,17 @@ static void test_big_strings(void)
     lc_render_image_destroy(img);
     free(a), free(b), free(c1), free(c2), free(name);
     /* A 10 MB enum value: the message quotes its start only. */
-    char *t = repeat("format: lucerna/1\ncamera: {type: ", "P", TEN_MB, "}\n");
+    char *t = lc_check_repeat("format: lucerna/1\ncamera: {type: ", "P", TEN_MB, "}\n");
     expect_error("10 MB enum", t, NULL, 0, LC_ERROR_INVALID, "patho.yaml", 2, 16,
                  "camera.type: expected one of PERSP, ORTHO; got \"PPPPPPPP");
     free(t);
     /* The same through --set, and as a key. */
-    char *v = repeat("camera.type=", "P", TEN_MB, "");
+    char *v = lc_check_repeat("camera.type=", "P", TEN_MB, "");
     const char *sets[] = {v};
     expect_error("--set 10 MB enum", base_scene, sets, 1, LC_ERROR_INVALID, "--set", 1, 1,
                  "expected one of PERSP, ORTHO");
     free(v);
-    t = repeat("format: lucerna/1\ncamera: {", "k", TEN_MB, ": 1}\n");
+    t = lc_check_repeat("format: lucerna/1\ncamera: {", "k", TEN_MB, ": 1}\n");
     expect_error("10 MB key", t, NULL, 0, LC_ERROR_INVALID, "patho.yaml", 2, 10, "unknown key");
     free(t);
     lc_render_image_destroy(ref);
@@ -347,14 +336,14 @@ static void test_million_elements(void)
 {
     lc_image *ref = render_ok("base", base_scene, NULL, 0);
     /* render.layers with a million entries (all layer 0) is the default [0]. */
-    char *list = repeat("render: {layers: [", "0, ", 999999, "0], ");
+    char *list = lc_check_repeat("render: {layers: [", "0, ", 999999, "0], ");
     char *t = list ? edit(base_scene, "render: {", list) : NULL;
     lc_image *img = t ? render_ok("1e6 layers", t, NULL, 0) : NULL;
     CHECK(same_pixels(img, ref));
     lc_render_image_destroy(img);
     free(t), free(list);
     /* A million numbers where a colour belongs. */
-    t = repeat("format: lucerna/1\nworld: {horizon_color: [", "1, ", 999999, "1]}\n");
+    t = lc_check_repeat("format: lucerna/1\nworld: {horizon_color: [", "1, ", 999999, "1]}\n");
     expect_error("1e6 colour", t, NULL, 0, LC_ERROR_INVALID, "patho.yaml", 2, 24,
                  "world.horizon_color: expected a list of 3 numbers >= 0; got a list of "
                  "1000000 items");

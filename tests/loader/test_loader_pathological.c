@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "text_check.h"
 #include "lucerna/scene.h"
 
 static uint32_t rng_state = 12345u;
@@ -34,18 +35,6 @@ static void try_load(const void *data, size_t size, const char *const *sets, int
 
 #define TRY_LITERAL(lit) try_load(lit, sizeof(lit) - 1, NULL, 0)
 
-static char *repeat(const char *head, const char *unit, size_t count, const char *tail)
-{
-    size_t hl = strlen(head), ul = strlen(unit), tl = strlen(tail);
-    char *text = malloc(hl + ul * count + tl + 1);
-    if (!text)
-        return NULL;
-    memcpy(text, head, hl);
-    for (size_t i = 0; i < count; i++)
-        memcpy(text + hl + i * ul, unit, ul);
-    memcpy(text + hl + ul * count, tail, tl + 1);
-    return text;
-}
 
 static const char base_scene[] =
     "format: lucerna/1\n"
@@ -70,13 +59,13 @@ static const char base_scene[] =
 int main(void)
 {
     /* Deep nesting, in flow and block style. */
-    char *deep = repeat("format: lucerna/1\nrender: ", "[", 100000, "");
+    char *deep = lc_check_repeat("format: lucerna/1\nrender: ", "[", 100000, "");
     CHECK(deep != NULL);
     if (deep) {
         try_load(deep, strlen(deep), NULL, 0);
         free(deep);
     }
-    deep = repeat("format: lucerna/1\nworld: ", "{a: ", 5000, "1");
+    deep = lc_check_repeat("format: lucerna/1\nworld: ", "{a: ", 5000, "1");
     if (deep) {
         try_load(deep, strlen(deep), NULL, 0);
         free(deep);
@@ -90,7 +79,7 @@ int main(void)
         free(block);
     }
     /* A huge inline mesh loads; a huge list where a vec3 belongs fails fast. */
-    char *big = repeat("format: lucerna/1\nobjects:\n  - name: M\n    type: MESH\n    mesh:\n"
+    char *big = lc_check_repeat("format: lucerna/1\nobjects:\n  - name: M\n    type: MESH\n    mesh:\n"
                        "      faces: [[0, 1, 2]]\n      vertices: [",
                        "[0, 0, 0], ", 200000, "[1, 1, 1]]\n");
     if (big) {
@@ -102,18 +91,18 @@ int main(void)
         lc_scene_destroy(s);
         free(big);
     }
-    big = repeat("format: lucerna/1\nworld: {horizon_color: [", "1, ", 300000, "1]}\n");
+    big = lc_check_repeat("format: lucerna/1\nworld: {horizon_color: [", "1, ", 300000, "1]}\n");
     if (big) {
         try_load(big, strlen(big), NULL, 0);
         free(big);
     }
     /* A long key and a long scalar: the message is truncated, not overflowed. */
-    char *longkey = repeat("format: lucerna/1\nrender: {", "x", 100000, ": 1}\n");
+    char *longkey = lc_check_repeat("format: lucerna/1\nrender: {", "x", 100000, ": 1}\n");
     if (longkey) {
         try_load(longkey, strlen(longkey), NULL, 0);
         free(longkey);
     }
-    char *longval = repeat("format: lucerna/1\ncamera: {type: \"", "\\x01\\\"", 100000, "\"}\n");
+    char *longval = lc_check_repeat("format: lucerna/1\ncamera: {type: \"", "\\x01\\\"", 100000, "\"}\n");
     if (longval) {
         try_load(longval, strlen(longval), NULL, 0);
         free(longval);
