@@ -91,6 +91,23 @@ static lc_scene *load_scene(const char *path, const char *const *sets, int nsets
     return scene;
 }
 
+/* The scene and its render state (meshes, accelerator), or NULL with the error printed. */
+static lc_scene *load_state(const char *scene_path, const char *const *sets, int nsets,
+                            lc_render_state *state)
+{
+    lc_scene *scene = load_scene(scene_path, sets, nsets);
+    if (!scene)
+        return NULL;
+    lc_diag diag;
+    memset(&diag, 0, sizeof diag);
+    if (lc_render_state_build(state, scene, &diag) != LC_OK) {
+        fprintf(stderr, "embree_limit: %s\n", diag.message);
+        lc_scene_destroy(scene);
+        return NULL;
+    }
+    return scene;
+}
+
 static int cmd_record(const char *scene_path, const char *rays_path, const char *const *sets, int nsets)
 {
     lc_scene *scene = load_scene(scene_path, sets, nsets);
@@ -276,16 +293,10 @@ static int cmd_trace(const char *scene_path, const char *rays_path, const char *
         at += sizeof h + 28u * h.count;
     }
 
-    lc_scene *scene = load_scene(scene_path, sets, nsets);
+    lc_render_state state;
+    lc_scene *scene = load_state(scene_path, sets, nsets, &state);
     if (!scene)
         return 2;
-    lc_render_state state;
-    lc_diag diag;
-    memset(&diag, 0, sizeof diag);
-    if (lc_render_state_build(&state, scene, &diag) != LC_OK) {
-        fprintf(stderr, "embree_limit: %s\n", diag.message);
-        return 2;
-    }
     /* The render state holds Lucerna's own accelerator too; only the raw scene below is used. */
     RTCDevice dev = rtcNewDevice(NULL);
     RTCScene rs = rtcNewScene(dev);
@@ -366,16 +377,10 @@ static int cmd_trace(const char *scene_path, const char *rays_path, const char *
 static int cmd_pov_mesh(const char *scene_path, const char *out_path, const char *const *sets,
                         int nsets)
 {
-    lc_scene *scene = load_scene(scene_path, sets, nsets);
+    lc_render_state state;
+    lc_scene *scene = load_state(scene_path, sets, nsets, &state);
     if (!scene)
         return 2;
-    lc_render_state state;
-    lc_diag diag;
-    memset(&diag, 0, sizeof diag);
-    if (lc_render_state_build(&state, scene, &diag) != LC_OK) {
-        fprintf(stderr, "embree_limit: %s\n", diag.message);
-        return 2;
-    }
     FILE *f = fopen(out_path, "w");
     if (!f) {
         perror(out_path);
