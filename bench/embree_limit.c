@@ -44,18 +44,17 @@ typedef struct recorder {
     int failed;
 } recorder;
 
-static void record_hook(void *ctx, uint32_t count, const lc_vec3 *o, const lc_vec3 *d,
-                        const float *tfar, const lc_accel_skip *skip, uint32_t layer_mask,
-                        uint32_t occluded)
+static void record_hook(void *ctx, uint32_t count, const lc_ray_batch *b,
+                        const lc_accel_skip *skip, uint32_t layer_mask, uint32_t occluded)
 {
     recorder *r = ctx;
     batch_header h = {count, skip->mesh, skip->face, layer_mask, occluded};
     float buf[16 * 7];
     for (uint32_t i = 0; i < count; i++) {
         float *p = &buf[7 * i];
-        p[0] = o[i].x, p[1] = o[i].y, p[2] = o[i].z;
-        p[3] = d[i].x, p[4] = d[i].y, p[5] = d[i].z;
-        p[6] = tfar[i];
+        p[0] = b->org_x[i], p[1] = b->org_y[i], p[2] = b->org_z[i];
+        p[3] = b->dir_x[i], p[4] = b->dir_y[i], p[5] = b->dir_z[i];
+        p[6] = b->tfar[i];
     }
     pthread_mutex_lock(&r->lock);
     if (fwrite(&h, sizeof h, 1, r->f) != 1 || fwrite(buf, 7 * sizeof(float), count, r->f) != count)

@@ -423,9 +423,8 @@ bool lc_accel_occluded(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, float
     return r.tfar < 0.0f;
 }
 
-uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_vec3 *origins,
-                             const lc_vec3 *dirs, const float *tfar, const lc_accel_skip *skip,
-                             uint32_t layer_mask)
+uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_ray_batch *rays,
+                             const lc_accel_skip *skip, uint32_t layer_mask)
 {
     if (count > 16)
         count = 16;
@@ -433,26 +432,46 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_vec
         return 0;
     occlusion_context c;
     init_occlusion(&c, accel, skip, layer_mask);
+    /* The batch's rows are RTCRay16's rows: copy them whole, then one straight loop (no
+     * branches, so it vectorises) checks each lane and fills the constant rows. A lane
+     * that fails the check is traced as a harmless ray and its bit dropped. */
+    _Static_assert(sizeof rays->org_x == sizeof ((struct RTCRay16 *)0)->org_x, "row size");
     _Alignas(64) int valid[16];
     struct RTCRay16 r;
+    memcpy(r.org_x, rays->org_x, sizeof r.org_x);
+    memcpy(r.org_y, rays->org_y, sizeof r.org_y);
+    memcpy(r.org_z, rays->org_z, sizeof r.org_z);
+    memcpy(r.dir_x, rays->dir_x, sizeof r.dir_x);
+    memcpy(r.dir_y, rays->dir_y, sizeof r.dir_y);
+    memcpy(r.dir_z, rays->dir_z, sizeof r.dir_z);
     uint32_t traced = 0;
     for (uint32_t i = 0; i < 16; i++) {
-        bool ok = i < count && ray_ok(origins[i], dirs[i]) && tfar[i] > 0.0f;
+        float t = rays->tfar[i];
+        /* The open far end (open_tfar): a positive tfar's bits minus one, the float just
+         * below it (FLT_MAX for +inf). */
+        uint32_t bits;
+        memcpy(&bits, &t, sizeof bits);
+        bits -= 1u;
+        float below;
+        memcpy(&below, &bits, sizeof below);
+        bool ok = (i < count) & in_range(r.org_x[i]) & in_range(r.org_y[i]) & in_range(r.org_z[i]) &
+                  in_range(r.dir_x[i]) & in_range(r.dir_y[i]) & in_range(r.dir_z[i]) &
+                  ((r.dir_x[i] != 0.0f) | (r.dir_y[i] != 0.0f) | (r.dir_z[i] != 0.0f)) &
+                  (t > 0.0f);
         valid[i] = ok ? -1 : 0;
-        lc_vec3 o = ok ? origins[i] : lc_v3(0, 0, 0), d = ok ? dirs[i] : lc_v3(0, 0, 1);
-        r.org_x[i] = o.x;
-        r.org_y[i] = o.y;
-        r.org_z[i] = o.z;
-        r.dir_x[i] = d.x;
-        r.dir_y[i] = d.y;
-        r.dir_z[i] = d.z;
+        r.org_x[i] = ok ? r.org_x[i] : 0.0f;
+        r.org_y[i] = ok ? r.org_y[i] : 0.0f;
+        r.org_z[i] = ok ? r.org_z[i] : 0.0f;
+        r.dir_x[i] = ok ? r.dir_x[i] : 0.0f;
+        r.dir_y[i] = ok ? r.dir_y[i] : 0.0f;
+        r.dir_z[i] = ok ? r.dir_z[i] : 1.0f;
         r.tnear[i] = 0.0f;
-        r.tfar[i] = ok ? open_tfar(tfar[i]) : 0.0f;
+        r.tfar[i] = ok ? below : 0.0f;
         r.time[i] = 0.0f;
         r.mask[i] = 0xFFFFFFFFu;
         r.id[i] = i;
         r.flags[i] = 0;
-        traced |= ok ? 1u << i : 0u;
+        traced |= (uint32_t)ok << i;
     }
     if (!traced)
         return 0;
@@ -462,9 +481,8 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_vec
     rtcOccluded16(valid, accel->scene, &c.base, &r);
     uint32_t mask = 0;
     for (uint32_t i = 0; i < 16; i++)
-        if ((traced >> i & 1u) && r.tfar[i] < 0.0f)
-            mask |= 1u << i;
-    return mask;
+        mask |= (uint32_t)(r.tfar[i] < 0.0f) << i;
+    return mask & traced;
 }
 
 uint32_t lc_accel_intersect16(const lc_accel *accel, uint32_t count, const lc_vec3 *origins,

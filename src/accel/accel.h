@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/ray_batch.h"
 #include "core/vec.h"
 #include "geom/mesh.h"
 #include "lucerna/status.h"
@@ -79,13 +80,13 @@ uint32_t lc_accel_intersect16(const lc_accel *accel, uint32_t count, const lc_ve
 bool lc_accel_occluded(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, float tfar,
                        const lc_accel_skip *skip, uint32_t layer_mask);
 
-/* The same test for up to 16 rays (ray i: origins[i], dirs[i], tfar[i]) sharing skip and
- * layer_mask, traced as one Embree packet. Returns a bitmask: bit i set when ray i is
- * occluded. Rays at index ≥ count are not traced (count above 16 is treated as 16).
+/* The same test for up to 16 rays (ray i: the batch's row i, tfar[i] the distance) sharing
+ * skip and layer_mask, traced as one Embree packet. Returns a bitmask: bit i set when ray i
+ * is occluded. Rows at index ≥ count are not traced (count above 16 is treated as 16); a
+ * row that lc_accel_occluded would refuse (not finite, zero dir, tfar ≤ 0) is not either.
  * Thread safety: safe concurrently. */
-uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_vec3 *origins,
-                             const lc_vec3 *dirs, const float *tfar, const lc_accel_skip *skip,
-                             uint32_t layer_mask);
+uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_ray_batch *rays,
+                             const lc_accel_skip *skip, uint32_t layer_mask);
 
 /* Bytes Embree currently holds for this accelerator (its memory monitor). */
 size_t lc_accel_memory_bytes(const lc_accel *accel);

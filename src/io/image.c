@@ -170,21 +170,19 @@ lc_status lc_image_tmp_stream(lc_image_tmpfile *tmp, lc_diag *diag)
     return LC_OK;
 }
 
+/* No fsync: the rename makes the image appear whole or not at all to every reader, whatever
+ * happens to this process; surviving a crash of the machine itself is the file system's job.
+ * An fsync cost 40 ms per 2.7 MB image on the benchmark machine, a third of a small frame. */
 lc_status lc_image_tmp_commit(lc_image_tmpfile *tmp, lc_diag *diag)
 {
     int err = 0;
     if (tmp->fp) {
         if (fflush(tmp->fp) != 0 || ferror(tmp->fp))
             err = errno ? errno : EIO;
-        if (!err && fsync(tmp->fd) != 0)
-            err = errno;
         if (fclose(tmp->fp) != 0 && !err)
             err = errno;
-    } else {
-        if (fsync(tmp->fd) != 0)
-            err = errno;
-        if (close(tmp->fd) != 0 && !err)
-            err = errno;
+    } else if (close(tmp->fd) != 0) {
+        err = errno;
     }
     tmp->fp = NULL;
     tmp->fd = -1;

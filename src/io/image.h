@@ -139,7 +139,7 @@ lc_status lc_image_tmp_open(lc_image_tmpfile *tmp, const char *target, lc_diag *
 /* Wraps tmp->fd in a buffered stream, tmp->fp. */
 lc_status lc_image_tmp_stream(lc_image_tmpfile *tmp, lc_diag *diag);
 
-/* Flushes, syncs and closes the file and renames it over the target; on failure removes it.
+/* Flushes and closes the file (no fsync) and renames it over the target; on failure removes it.
  * Either way tmp is finished. */
 lc_status lc_image_tmp_commit(lc_image_tmpfile *tmp, lc_diag *diag);
 

@@ -43,7 +43,7 @@ static void png_on_write(png_structp png, png_bytep data, size_t length)
 
 static void png_on_flush(png_structp png)
 {
-    (void)png; /* lc_image_tmp_commit flushes and syncs */
+    (void)png; /* lc_image_tmp_commit flushes */
 }
 
 static void png_on_read(png_structp png, png_bytep data, size_t length)

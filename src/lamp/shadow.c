@@ -2,6 +2,8 @@
 
 #include "qmc/qmc.h"
 
+#define LC_SHADOW_PI 3.14159265358979323846
+
 /* Generates the distinct rays of one call in order 0, 1, 2, …: the Halton iterator can only
  * step forward, so rays are always produced sequentially. */
 typedef struct lc_shadow_gen {
@@ -12,11 +14,15 @@ typedef struct lc_shadow_gen {
     float soft_size;
     lc_qmc_point offset;
     lc_qmc_halton_state halton_state;
-    /* Constant QMC: the disc angle of sample k is 2π·frac(k/max + offset.u), so its cosine
-     * and sine follow by rotating (cos, sin)(2π·offset.u) by 2π/max per sample, in double
-     * (no sincos per ray; the error after 256 steps is ~1e-14, far below float). */
-    uint32_t rot_next;          /* the sample index (rot_c, rot_s) belong to */
-    double rot_c, rot_s, step_c, step_s;
+    /* Constant QMC: the disc angle of sample k is 2π·(k/max + offset.u) (the wrap into
+     * [0, 1) changes neither cosine nor sine), so sample j + l is sample j turned by
+     * 2π·l/max. rot is (cos, sin) of sample rot_next; turn[l] is (cos, sin)(2π·l/max) for
+     * l = 0 … 16, made once per call by repeated turning in double. A batch then needs no
+     * sincos and no serial chain: each lane is one complex product (error ~1e-15 after 256
+     * samples, far below float). */
+    uint32_t rot_next;
+    double rot_c, rot_s;
+    double turn_c[LC_SHADOW_BATCH + 1], turn_s[LC_SHADOW_BATCH + 1];
     uint32_t basis_count; /* origins whose (ru, rv) are cached below */
     lc_vec3 ru[LC_SHADOW_BATCH], rv[LC_SHADOW_BATCH];
     uint32_t traced;  /* lanes handed to the callback */
@@ -54,43 +60,101 @@ static void lc_shadow_basis(const lc_shadow_query *q, lc_vec3 start, lc_vec3 *ru
     else lc_qmc_ortho_basis(v, ru, rv);
 }
 
-/* Ray j of the sequence: start and end point as ray_shadow_qmc builds them. */
-static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 *end)
+static void lc_shadow_turn_init(lc_shadow_gen *g)
+{
+    double a = 2.0 * LC_SHADOW_PI * g->offset.u, step = 2.0 * LC_SHADOW_PI / g->max;
+    g->rot_next = 0, g->rot_c = cos(a), g->rot_s = sin(a);
+    double sc = cos(step), ss = sin(step);
+    g->turn_c[0] = 1.0, g->turn_s[0] = 0.0;
+    for (uint32_t l = 0; l < LC_SHADOW_BATCH; l++) {
+        g->turn_c[l + 1] = g->turn_c[l] * sc - g->turn_s[l] * ss;
+        g->turn_s[l + 1] = g->turn_s[l] * sc + g->turn_c[l] * ss;
+    }
+}
+
+/* The disc offsets (dx[l], dy[l]) of rays j … j + n − 1 (QMC_sampleDisc of QMC_getSample). */
+static void lc_shadow_disc(lc_shadow_gen *g, uint32_t j, uint32_t n, float *dx, float *dy)
+{
+    if (g->halton) {
+        for (uint32_t l = 0; l < n; l++) {
+            lc_qmc_disc d = lc_qmc_sample_disc(lc_qmc_halton_next(&g->halton_state), g->soft_size);
+            dx[l] = d.dx;
+            dy[l] = d.dy;
+        }
+        return;
+    }
+    if (j != g->rot_next) { /* out of sequence: start the turning at this sample */
+        double a = 2.0 * LC_SHADOW_PI * lc_qmc_hammersley_sample(j, g->max, g->offset).u;
+        g->rot_c = cos(a), g->rot_s = sin(a);
+    }
+    double bc = g->rot_c, bs = g->rot_s, ov = g->offset.v;
+    float soft = g->soft_size;
+    for (uint32_t l = 0; l < n; l++) {
+        /* The radius as lc_qmc_sample_disc computes it from lc_qmc_hammersley_sample's v. */
+        double v = lc_qmc_radical_inverse_2(j + l) + ov;
+        v = v >= 1.0 ? v - 1.0 : v;
+        float scale = (float)sqrt(v) * soft * 0.5f;
+        double c = bc * g->turn_c[l] - bs * g->turn_s[l];
+        double sn = bs * g->turn_c[l] + bc * g->turn_s[l];
+        dx[l] = (float)c * scale;
+        dy[l] = (float)sn * scale;
+    }
+    g->rot_c = bc * g->turn_c[n] - bs * g->turn_s[n];
+    g->rot_s = bs * g->turn_c[n] + bc * g->turn_s[n];
+    g->rot_next = j + n;
+}
+
+/* Rays j … j + n − 1 as ray_shadow_qmc builds them: row l of b gets the start of ray j + l
+ * (origins[(j + l) % origin_count]); (ex, ey, ez)[l] its end, the lamp position plus the
+ * disc offset along that origin's (ru, rv). BI forms the tangent-plane offset first, then
+ * adds it to the lamp position. */
+static void lc_shadow_ends(lc_shadow_gen *g, uint32_t j, uint32_t n, lc_ray_batch *b, float *ex,
+                           float *ey, float *ez)
 {
     const lc_shadow_query *q = g->q;
-    uint32_t o = q->origin_count == 1 ? 0 : j % q->origin_count;
-    *start = q->origins[o];
-    *end = q->lamp_position;
-    if (!g->disc) return;
-
-    lc_qmc_disc d;
-    if (g->halton) {
-        d = lc_qmc_sample_disc(lc_qmc_halton_next(&g->halton_state), g->soft_size);
-    } else {
-        lc_qmc_point p = lc_qmc_hammersley_sample(j, g->max, g->offset);
-        if (j != g->rot_next) { /* out of sequence: start the rotation at this sample */
-            double a = 2.0 * 3.14159265358979323846 * p.u;
-            g->rot_c = cos(a), g->rot_s = sin(a);
+    lc_vec3 lamp = q->lamp_position;
+    float dx[LC_SHADOW_BATCH], dy[LC_SHADOW_BATCH];
+    if (g->disc) lc_shadow_disc(g, j, n, dx, dy);
+    if (q->origin_count == 1) { /* the common case, in straight loops */
+        lc_vec3 s = q->origins[0];
+        for (uint32_t l = 0; l < n; l++) {
+            b->org_x[l] = s.x;
+            b->org_y[l] = s.y;
+            b->org_z[l] = s.z;
         }
-        float scale = (float)sqrt(p.v) * g->soft_size * 0.5f;
-        d.dx = (float)g->rot_c * scale;
-        d.dy = (float)g->rot_s * scale;
-        double c = g->rot_c * g->step_c - g->rot_s * g->step_s;
-        g->rot_s = g->rot_s * g->step_c + g->rot_c * g->step_s;
-        g->rot_c = c;
-        g->rot_next = j + 1;
+        if (!g->disc) {
+            for (uint32_t l = 0; l < n; l++) ex[l] = lamp.x, ey[l] = lamp.y, ez[l] = lamp.z;
+            return;
+        }
+        lc_vec3 ru = g->ru[0], rv = g->rv[0];
+        for (uint32_t l = 0; l < n; l++) {
+            ex[l] = lamp.x + (dx[l] * ru.x + dy[l] * rv.x);
+            ey[l] = lamp.y + (dx[l] * ru.y + dy[l] * rv.y);
+            ez[l] = lamp.z + (dx[l] * ru.z + dy[l] * rv.z);
+        }
+        return;
     }
-    lc_vec3 ru, rv;
-    if (o < g->basis_count) {
-        ru = g->ru[o];
-        rv = g->rv[o];
-    } else {
-        lc_shadow_basis(q, *start, &ru, &rv);
+    uint32_t o = j % q->origin_count;
+    for (uint32_t l = 0; l < n; l++) {
+        lc_vec3 s = q->origins[o];
+        b->org_x[l] = s.x;
+        b->org_y[l] = s.y;
+        b->org_z[l] = s.z;
+        lc_vec3 e = lamp;
+        if (g->disc) {
+            lc_vec3 ru, rv;
+            if (o < g->basis_count) {
+                ru = g->ru[o];
+                rv = g->rv[o];
+            } else {
+                lc_shadow_basis(q, s, &ru, &rv);
+            }
+            e = lc_v3_add(lamp, lc_v3(dx[l] * ru.x + dy[l] * rv.x, dx[l] * ru.y + dy[l] * rv.y,
+                                      dx[l] * ru.z + dy[l] * rv.z));
+        }
+        ex[l] = e.x, ey[l] = e.y, ez[l] = e.z;
+        if (++o == q->origin_count) o = 0;
     }
-    /* BI forms the tangent-plane offset first, then adds it to the lamp position. */
-    lc_vec3 off = lc_v3(d.dx * ru.x + d.dy * rv.x, d.dx * ru.y + d.dy * rv.y,
-                        d.dx * ru.z + d.dy * rv.z);
-    *end = lc_v3_add(q->lamp_position, off);
 }
 
 /* Traces distinct rays [from, to) in batches of at most 16 lanes and stores 0/1 per ray.
@@ -99,38 +163,47 @@ static void lc_shadow_ray(lc_shadow_gen *g, uint32_t j, lc_vec3 *start, lc_vec3 
 static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_t *blocked,
                             lc_shadow_occluded_fn occluded, void *ctx)
 {
-    lc_vec3 start[LC_SHADOW_BATCH], end[LC_SHADOW_BATCH], org[LC_SHADOW_BATCH], dir[LC_SHADOW_BATCH];
-    float len2[LC_SHADOW_BATCH], len[LC_SHADOW_BATCH], tfar[LC_SHADOW_BATCH];
-    uint32_t idx[LC_SHADOW_BATCH];
+    lc_ray_batch b;
+    float ex[LC_SHADOW_BATCH], ey[LC_SHADOW_BATCH], ez[LC_SHADOW_BATCH], len2[LC_SHADOW_BATCH];
     for (uint32_t j = from; j < to;) {
         uint32_t n = to - j < LC_SHADOW_BATCH ? to - j : LC_SHADOW_BATCH;
-        /* Generate the batch first, then normalise it in straight loops the compiler can
-         * vectorise (sqrt and divide were the latency of the whole estimator). */
-        for (uint32_t l = 0; l < n; l++)
-            lc_shadow_ray(g, j + l, &start[l], &end[l]);
+        /* Generate the batch, then normalise it in straight loops the compiler vectorises
+         * (sqrt and divide were the latency of the whole estimator). */
+        lc_shadow_ends(g, j, n, &b, ex, ey, ez);
+        uint32_t empty = 0;
         for (uint32_t l = 0; l < n; l++) {
-            lc_vec3 d = lc_v3_sub(end[l], start[l]);
-            dir[l] = d;
-            len2[l] = lc_v3_dot(d, d);
+            float x = ex[l] - b.org_x[l], y = ey[l] - b.org_y[l], z = ez[l] - b.org_z[l];
+            b.dir_x[l] = x, b.dir_y[l] = y, b.dir_z[l] = z;
+            len2[l] = x * x + y * y + z * z;
+            empty |= (uint32_t)!(len2[l] > 1e-35f) << l;
         }
-        for (uint32_t l = 0; l < n; l++)
-            len[l] = sqrtf(len2[l]);
-        uint32_t lanes = 0;
         for (uint32_t l = 0; l < n; l++) {
-            if (!(len2[l] > 1e-35f)) { /* the origin is the sample point: nothing between */
-                blocked[j + l] = 0;
-                continue;
+            float len = sqrtf(len2[l]), inv = 1.0f / len;
+            b.tfar[l] = len;
+            b.dir_x[l] *= inv, b.dir_y[l] *= inv, b.dir_z[l] *= inv;
+        }
+        uint32_t lanes = n;
+        uint8_t idx[LC_SHADOW_BATCH];
+        if (empty) { /* the origin is the sample point: nothing between; drop those lanes */
+            lanes = 0;
+            for (uint32_t l = 0; l < n; l++) {
+                if (empty >> l & 1u) {
+                    blocked[j + l] = 0;
+                    continue;
+                }
+                lc_ray_batch_set(&b, lanes, lc_ray_batch_origin(&b, l), lc_ray_batch_dir(&b, l), b.tfar[l]);
+                idx[lanes++] = (uint8_t)l;
             }
-            org[lanes] = start[l];
-            dir[lanes] = lc_v3_scale(dir[l], 1.0f / len[l]);
-            tfar[lanes] = len[l];
-            idx[lanes++] = j + l;
+        }
+        if (lanes > 0) {
+            uint32_t mask = occluded(ctx, lanes, &b);
+            if (empty)
+                for (uint32_t l = 0; l < lanes; l++) blocked[j + idx[l]] = (uint8_t)((mask >> l) & 1u);
+            else
+                for (uint32_t l = 0; l < n; l++) blocked[j + l] = (uint8_t)((mask >> l) & 1u);
+            g->traced += lanes;
         }
         j += n;
-        if (lanes == 0) continue;
-        uint32_t mask = occluded(ctx, lanes, org, dir, tfar);
-        for (uint32_t l = 0; l < lanes; l++) blocked[idx[l]] = (uint8_t)((mask >> l) & 1u);
-        g->traced += lanes;
     }
 }
 
@@ -159,11 +232,11 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
     g.traced = 0;
     g.basis_count = 0;
     if (g.disc) {
-        if (g.halton) lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
-        else {
+        if (g.halton) {
+            lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
+        } else {
             g.offset = lc_qmc_hammersley_offset(&query->key);
-            double a = 2.0 * 3.14159265358979323846 * g.offset.u, step = 2.0 * 3.14159265358979323846 / g.max;
-            g.rot_next = 0, g.rot_c = cos(a), g.rot_s = sin(a), g.step_c = cos(step), g.step_s = sin(step);
+            lc_shadow_turn_init(&g);
         }
         uint32_t nb = query->origin_count < g.max ? query->origin_count : g.max;
         if (nb > LC_SHADOW_BATCH) nb = LC_SHADOW_BATCH;

@@ -22,25 +22,25 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "core/ray_batch.h"
 #include "core/rng.h"
 #include "core/vec.h"
 #include "lucerna/lamp.h"
 
 enum {
-    LC_SHADOW_BATCH = 16,          /* rays per callback call, at most */
+    LC_SHADOW_BATCH = LC_RAY_BATCH_MAX, /* rays per callback call, at most: 16 */
     LC_SHADOW_MAX_SAMPLES = 16,    /* shadow_ray_samples is clamped to 1 … this */
     LC_SHADOW_MAX_RAYS = 16 * 16 + 1 /* max of one call: tot/osa + 1 with osa = 1 */
 };
 
 /* Tests `count` (1 … LC_SHADOW_BATCH) rays for occlusion and returns a mask with bit i set
- * when ray i is blocked. origins[i] is the ray start, dirs[i] a unit direction, tfar[i] > 0
+ * when ray i is blocked. Row i of `rays` is ray i: its start, a unit direction and tfar > 0,
  * the distance to the lamp sample point (hits count only for 0 < t < tfar, BI's test). The
- * arrays are owned by the estimator and valid only during the call. The callback is called
- * on the calling thread; the renderer maps it onto lc_accel_occluded16 (which skips the
+ * batch is owned by the estimator and valid only during the call. The callback is called on
+ * the calling thread; the renderer maps it onto lc_accel_occluded16 (which skips the
  * originating face and applies the layer mask, both carried in ctx). Bits at or above
  * `count` are ignored. */
-typedef uint32_t (*lc_shadow_occluded_fn)(void *ctx, uint32_t count, const lc_vec3 *origins,
-                                          const lc_vec3 *dirs, const float *tfar);
+typedef uint32_t (*lc_shadow_occluded_fn)(void *ctx, uint32_t count, const lc_ray_batch *rays);
 
 /* One estimator call: one lamp seen from one shading sample. Plain data, caller-owned;
  * `lamp` and `origins` are borrowed for the duration of the call only. */

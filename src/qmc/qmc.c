@@ -8,19 +8,6 @@
 
 #define LC_QMC_PI 3.14159265358979323846
 
-double lc_qmc_radical_inverse_2(uint32_t k)
-{
-    /* Reversing the 32 bits mirrors the binary digits about the radix point; the result is a
-     * multiple of 2^-32, exact in double (hammersley_create sums the same powers of 1/2). */
-    uint32_t r = k;
-    r = (r << 16) | (r >> 16);
-    r = ((r & 0x00FF00FFu) << 8) | ((r >> 8) & 0x00FF00FFu);
-    r = ((r & 0x0F0F0F0Fu) << 4) | ((r >> 4) & 0x0F0F0F0Fu);
-    r = ((r & 0x33333333u) << 2) | ((r >> 2) & 0x33333333u);
-    r = ((r & 0x55555555u) << 1) | ((r >> 1) & 0x55555555u);
-    return (double)r * 0x1p-32;
-}
-
 double lc_qmc_radical_inverse(uint32_t k, uint32_t base)
 {
     if (base < 2) return 0.0;

@@ -22,7 +22,18 @@ typedef struct lc_qmc_point { double u, v; } lc_qmc_point;
 typedef struct lc_qmc_disc { float dx, dy; } lc_qmc_disc;
 
 /* Van der Corput radical inverse in base 2 (bit reversal of k, times 2^-32): exact. */
-double lc_qmc_radical_inverse_2(uint32_t k);
+static inline double lc_qmc_radical_inverse_2(uint32_t k)
+{
+    /* Reversing the 32 bits mirrors the binary digits about the radix point; the result is a
+     * multiple of 2^-32, exact in double (hammersley_create sums the same powers of 1/2). */
+    uint32_t r = k;
+    r = (r << 16) | (r >> 16);
+    r = ((r & 0x00FF00FFu) << 8) | ((r >> 8) & 0x00FF00FFu);
+    r = ((r & 0x0F0F0F0Fu) << 4) | ((r >> 4) & 0x0F0F0F0Fu);
+    r = ((r & 0x33333333u) << 2) | ((r >> 2) & 0x33333333u);
+    r = ((r & 0x55555555u) << 1) | ((r >> 1) & 0x55555555u);
+    return (double)r * 0x1p-32;
+}
 
 /* Radical inverse of k in `base` ≥ 2: the digits of k mirrored about the radix point,
  * computed as one integer ratio, so correctly rounded for bases below 2^21. Returns 0 for

@@ -21,6 +21,13 @@ typedef struct lc_render_mesh {
     lc_mesh mesh;                   /* world space, finalized */
 } lc_render_mesh;
 
+/* Benchmark only (bench/embree_limit.c): receives every shadow-ray batch after it was traced,
+ * with its skip face, layer mask and result bits. May be called from several render threads
+ * at once. */
+typedef void (*lc_shadow_ray_hook)(void *ctx, uint32_t count, const lc_ray_batch *rays,
+                                   const lc_accel_skip *skip, uint32_t layer_mask,
+                                   uint32_t occluded);
+
 typedef struct lc_render_state {
     const lc_scene *scene;
     int width, height;              /* the full frame */
@@ -35,12 +42,7 @@ typedef struct lc_render_state {
     lc_shade_lamp *lamps;
     const char **lamp_names;
     uint64_t triangles;
-    /* Benchmark only (bench/embree_limit.c): when set, every shadow-ray batch is reported
-     * after it was traced, with its skip face, layer mask and result bits. NULL in lc_render.
-     * May be called from several render threads at once. */
-    void (*shadow_ray_hook)(void *ctx, uint32_t count, const lc_vec3 *origins,
-                            const lc_vec3 *dirs, const float *tfar, const lc_accel_skip *skip,
-                            uint32_t layer_mask, uint32_t occluded);
+    lc_shadow_ray_hook shadow_ray_hook; /* NULL in lc_render */
     void *shadow_ray_hook_ctx;
 } lc_render_state;
 
@@ -50,8 +52,7 @@ void lc_render_state_free(lc_render_state *state);
 
 /* lc_render with the state's shadow_ray_hook set to (hook, hook_ctx); lc_render passes NULL. */
 lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options,
-                             void (*hook)(void *, uint32_t, const lc_vec3 *, const lc_vec3 *,
-                                          const float *, const lc_accel_skip *, uint32_t, uint32_t),
+                             lc_shadow_ray_hook hook,
                              void *hook_ctx, lc_image **out, lc_render_stats *stats,
                              lc_diag *diag);
 

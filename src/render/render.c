@@ -170,8 +170,7 @@ lc_status lc_render(const lc_scene *scene, const lc_render_options *options, lc_
 }
 
 lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options_in,
-                             void (*hook)(void *, uint32_t, const lc_vec3 *, const lc_vec3 *,
-                                          const float *, const lc_accel_skip *, uint32_t, uint32_t),
+                             lc_shadow_ray_hook hook,
                              void *hook_ctx, lc_image **out, lc_render_stats *stats,
                              lc_diag *diag)
 {

@@ -123,16 +123,16 @@ typedef struct occlusion_ctx {
     uint32_t layer_mask;
 } occlusion_ctx;
 
-static uint32_t occluded(void *vctx, uint32_t count, const lc_vec3 *origins, const lc_vec3 *dirs,
-                         const float *tfar)
+static uint32_t occluded(void *vctx, uint32_t count, const lc_ray_batch *rays)
 {
     const occlusion_ctx *o = vctx;
     uint32_t r = count == 1
-        ? (lc_accel_occluded(o->accel, origins[0], dirs[0], tfar[0], &o->skip, o->layer_mask) ? 1u : 0u)
-        : lc_accel_occluded16(o->accel, count, origins, dirs, tfar, &o->skip, o->layer_mask);
+        ? (lc_accel_occluded(o->accel, lc_ray_batch_origin(rays, 0), lc_ray_batch_dir(rays, 0),
+                             rays->tfar[0], &o->skip, o->layer_mask) ? 1u : 0u)
+        : lc_accel_occluded16(o->accel, count, rays, &o->skip, o->layer_mask);
     if (o->state->shadow_ray_hook)
-        o->state->shadow_ray_hook(o->state->shadow_ray_hook_ctx, count, origins, dirs, tfar,
-                                  &o->skip, o->layer_mask, r);
+        o->state->shadow_ray_hook(o->state->shadow_ray_hook_ctx, count, rays, &o->skip,
+                                  o->layer_mask, r);
     return r;
 }
 

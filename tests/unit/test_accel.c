@@ -5,6 +5,7 @@
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 
@@ -29,6 +30,17 @@ static lc_accel *build(const lc_accel_mesh *meshes, uint32_t n)
     if (st != LC_OK)
         fprintf(stderr, "create failed: %s\n", d.message);
     return a;
+}
+
+/* lc_accel_occluded16 for rays given as arrays of vectors: fills the batch rows. */
+static uint32_t occluded16(const lc_accel *a, uint32_t count, const lc_vec3 *o, const lc_vec3 *d,
+                           const float *tf, const lc_accel_skip *skip, uint32_t layers)
+{
+    lc_ray_batch b;
+    memset(&b, 0, sizeof b);
+    for (uint32_t i = 0; i < count && i < 16; i++)
+        lc_ray_batch_set(&b, i, o[i], d[i], tf[i]);
+    return lc_accel_occluded16(a, count, &b, skip, layers);
 }
 
 static const lc_vec3 DOWN = {0.0f, 0.0f, -1.0f};
@@ -262,7 +274,7 @@ static void test_open_near_end(void)
     CHECK(!lc_accel_occluded(a, o, lc_v3(-1, 0, 1), 5.0f, &skip_a, 1));
     lc_vec3 d = lc_v3(1, 0, 1);
     float tf = 5.0f;
-    CHECK(lc_accel_occluded16(a, 1, &o, &d, &tf, &skip_a, 1) == 0);
+    CHECK(occluded16(a, 1, &o, &d, &tf, &skip_a, 1) == 0);
     CHECK(lc_accel_occluded(a, lc_v3(0.25f, 0.25f, 0.0f), lc_v3(1, 0, 1), 5.0f, &skip_a, 1));
     lc_accel_destroy(a);
 }
@@ -292,8 +304,8 @@ static void test_layers_and_casting(void)
     /* Packets follow the same rules. */
     lc_vec3 o[2] = {{0.5f, 0.5f, 0.5f}, {2.5f, 0.5f, 0.5f}}, d[2] = {up, up};
     float tf[2] = {2.0f, 2.0f};
-    CHECK(lc_accel_occluded16(a, 2, o, d, tf, NULL, 1) == 0);
-    CHECK(lc_accel_occluded16(a, 2, o, d, tf, NULL, 2) == 1);
+    CHECK(occluded16(a, 2, o, d, tf, NULL, 1) == 0);
+    CHECK(occluded16(a, 2, o, d, tf, NULL, 2) == 1);
     lc_accel_destroy(a);
 }
 
@@ -359,7 +371,7 @@ static void test_occluded16_agrees(void)
         lc_accel_skip skip = {(uint32_t)(batch % 3), (uint32_t)(batch % 20)};
         uint32_t layers = (uint32_t)(batch % 4);
         uint32_t count = batch % 5 == 0 ? (uint32_t)(batch % 16) : 16;
-        uint32_t mask = lc_accel_occluded16(a, count, o, d, tf, &skip, layers);
+        uint32_t mask = occluded16(a, count, o, d, tf, &skip, layers);
         for (uint32_t i = 0; i < 16; i++) {
             bool single = i < count && lc_accel_occluded(a, o[i], d[i], tf[i], &skip, layers);
             if (single != ((mask >> i & 1u) != 0))
@@ -463,7 +475,7 @@ static void test_empty_and_invalid(void)
         float tf = 1.0f;
         CHECK(!lc_accel_intersect(a, o, d, 0.0f, INFINITY, &h));
         CHECK(!lc_accel_occluded(a, o, d, 10.0f, NULL, 0xFFFFFFFFu));
-        CHECK(lc_accel_occluded16(a, 1, &o, &d, &tf, NULL, 0xFFFFFFFFu) == 0);
+        CHECK(occluded16(a, 1, &o, &d, &tf, NULL, 0xFFFFFFFFu) == 0);
         lc_accel_destroy(a);
     }
 

@@ -48,10 +48,15 @@ static bool fake_one(fake *f, lc_vec3 o, lc_vec3 d, float tfar)
     return false;
 }
 
-static uint32_t fake_occluded(void *ctx, uint32_t count, const lc_vec3 *origins,
-                              const lc_vec3 *dirs, const float *tfar)
+static uint32_t fake_occluded(void *ctx, uint32_t count, const lc_ray_batch *rays)
 {
     fake *f = ctx;
+    lc_vec3 origins[16], dirs[16];
+    const float *tfar = rays->tfar;
+    for (uint32_t i = 0; i < count && i < 16; i++) {
+        origins[i] = lc_ray_batch_origin(rays, i);
+        dirs[i] = lc_ray_batch_dir(rays, i);
+    }
     f->calls++;
     f->lanes += count;
     if (count > f->max_count) f->max_count = count;
@@ -154,7 +159,9 @@ static float reference(const lc_shadow_query *q, fake *f, uint32_t *rays, uint32
         if (len2 > 1e-35f) {
             float len = sqrtf(len2);
             lc_vec3 dir = lc_v3_scale(dv, 1.0f / len);
-            hit = fake_occluded(f, 1, &start, &dir, &len) & 1u;
+            lc_ray_batch b;
+            lc_ray_batch_set(&b, 0, start, dir, len);
+            hit = fake_occluded(f, 1, &b) & 1u;
         }
         bool dup = false;
         for (uint32_t i = 0; i < nseen && !dup; i++)
