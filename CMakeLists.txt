@@ -22,6 +22,11 @@ if(LC_LTO AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
   endif()
 endif()
+# No code reads errno after a libm call or the floating-point exception flags. Without these
+# GCC keeps a branch to the libm sqrtf (for errno) in every loop that takes a square root,
+# and will not if-convert a floating-point compare (it might raise "invalid"): such loops do
+# not vectorise. Neither flag changes a computed value (unlike -ffast-math).
+add_compile_options($<$<COMPILE_LANGUAGE:C>:-fno-math-errno> $<$<COMPILE_LANGUAGE:C>:-fno-trapping-math>)
 option(LC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 set(LC_WARNINGS -Wall -Wextra -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes> $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>

@@ -87,15 +87,20 @@ static void lc_shadow_disc(lc_shadow_gen *g, uint32_t j, uint32_t n, float *dx, 
         double a = 2.0 * LC_SHADOW_PI * lc_qmc_hammersley_sample(j, g->max, g->offset).u;
         g->rot_c = cos(a), g->rot_s = sin(a);
     }
+    /* The bit reversal stays scalar (GCC turns it into bswap, which SSE2 cannot do on
+     * vectors); the rest of the batch runs as one vectorised loop over these. */
+    double ri[LC_SHADOW_BATCH];
+    for (uint32_t l = 0; l < n; l++) ri[l] = lc_qmc_radical_inverse_2(j + l);
     double bc = g->rot_c, bs = g->rot_s, ov = g->offset.v;
+    const double *tc = g->turn_c, *ts = g->turn_s;
     float soft = g->soft_size;
     for (uint32_t l = 0; l < n; l++) {
         /* The radius as lc_qmc_sample_disc computes it from lc_qmc_hammersley_sample's v. */
-        double v = lc_qmc_radical_inverse_2(j + l) + ov;
+        double v = ri[l] + ov;
         v = v >= 1.0 ? v - 1.0 : v;
         float scale = (float)sqrt(v) * soft * 0.5f;
-        double c = bc * g->turn_c[l] - bs * g->turn_s[l];
-        double sn = bs * g->turn_c[l] + bc * g->turn_s[l];
+        double c = bc * tc[l] - bs * ts[l];
+        double sn = bs * tc[l] + bc * ts[l];
         dx[l] = (float)c * scale;
         dy[l] = (float)sn * scale;
     }
@@ -164,30 +169,29 @@ static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_
                             lc_shadow_occluded_fn occluded, void *ctx)
 {
     lc_ray_batch b;
-    float ex[LC_SHADOW_BATCH], ey[LC_SHADOW_BATCH], ez[LC_SHADOW_BATCH], len2[LC_SHADOW_BATCH];
+    float ex[LC_SHADOW_BATCH], ey[LC_SHADOW_BATCH], ez[LC_SHADOW_BATCH];
+    int empty[LC_SHADOW_BATCH];
     for (uint32_t j = from; j < to;) {
         uint32_t n = to - j < LC_SHADOW_BATCH ? to - j : LC_SHADOW_BATCH;
         /* Generate the batch, then normalise it in straight loops the compiler vectorises
          * (sqrt and divide were the latency of the whole estimator). */
         lc_shadow_ends(g, j, n, &b, ex, ey, ez);
-        uint32_t empty = 0;
+        int any_empty = 0;
         for (uint32_t l = 0; l < n; l++) {
             float x = ex[l] - b.org_x[l], y = ey[l] - b.org_y[l], z = ez[l] - b.org_z[l];
-            b.dir_x[l] = x, b.dir_y[l] = y, b.dir_z[l] = z;
-            len2[l] = x * x + y * y + z * z;
-            empty |= (uint32_t)!(len2[l] > 1e-35f) << l;
-        }
-        for (uint32_t l = 0; l < n; l++) {
-            float len = sqrtf(len2[l]), inv = 1.0f / len;
+            float len2 = x * x + y * y + z * z, len = sqrtf(len2), inv = 1.0f / len;
+            int e = !(len2 > 1e-35f);
+            any_empty |= e;
+            empty[l] = e;
             b.tfar[l] = len;
-            b.dir_x[l] *= inv, b.dir_y[l] *= inv, b.dir_z[l] *= inv;
+            b.dir_x[l] = x * inv, b.dir_y[l] = y * inv, b.dir_z[l] = z * inv;
         }
         uint32_t lanes = n;
         uint8_t idx[LC_SHADOW_BATCH];
-        if (empty) { /* the origin is the sample point: nothing between; drop those lanes */
+        if (any_empty) { /* the origin is the sample point: nothing between; drop those lanes */
             lanes = 0;
             for (uint32_t l = 0; l < n; l++) {
-                if (empty >> l & 1u) {
+                if (empty[l]) {
                     blocked[j + l] = 0;
                     continue;
                 }
@@ -197,7 +201,7 @@ static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_
         }
         if (lanes > 0) {
             uint32_t mask = occluded(ctx, lanes, &b);
-            if (empty)
+            if (any_empty)
                 for (uint32_t l = 0; l < lanes; l++) blocked[j + idx[l]] = (uint8_t)((mask >> l) & 1u);
             else
                 for (uint32_t l = 0; l < n; l++) blocked[j + l] = (uint8_t)((mask >> l) & 1u);
