@@ -10,6 +10,9 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# The default build (`make`) optimises as the benchmark's Release build does: at -O2 GCC 12
+# vectorises only loops that need no remainder, and the shadow batches have one.
+string(REPLACE "-O2" "-O3" CMAKE_C_FLAGS_RELWITHDEBINFO "${CMAKE_C_FLAGS_RELWITHDEBINFO}")
 
 option(LC_WERROR "Treat warnings as errors" OFF)
 # Link-time optimisation in optimised builds: the hot shadow loop calls across layers

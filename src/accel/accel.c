@@ -444,35 +444,37 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_ray
     memcpy(r.dir_x, rays->dir_x, sizeof r.dir_x);
     memcpy(r.dir_y, rays->dir_y, sizeof r.dir_y);
     memcpy(r.dir_z, rays->dir_z, sizeof r.dir_z);
-    uint32_t traced = 0;
-    for (uint32_t i = 0; i < 16; i++) {
-        float t = rays->tfar[i];
-        /* The open far end (open_tfar): a positive tfar's bits minus one, the float just
-         * below it (FLT_MAX for +inf). */
-        uint32_t bits;
-        memcpy(&bits, &t, sizeof bits);
-        bits -= 1u;
-        float below;
-        memcpy(&below, &bits, sizeof below);
-        bool ok = (i < count) & in_range(r.org_x[i]) & in_range(r.org_y[i]) & in_range(r.org_z[i]) &
-                  in_range(r.dir_x[i]) & in_range(r.dir_y[i]) & in_range(r.dir_z[i]) &
-                  ((r.dir_x[i] != 0.0f) | (r.dir_y[i] != 0.0f) | (r.dir_z[i] != 0.0f)) &
-                  (t > 0.0f);
-        valid[i] = ok ? -1 : 0;
+    const float M = LC_ACCEL_COORD_MAX;
+    for (int i = 0; i < 16; i++) {
+        float dx = rays->dir_x[i], dy = rays->dir_y[i], dz = rays->dir_z[i];
+        int ok = (i < (int)count) & (fabsf(rays->org_x[i]) <= M) & (fabsf(rays->org_y[i]) <= M) &
+                 (fabsf(rays->org_z[i]) <= M) & (fabsf(dx) <= M) & (fabsf(dy) <= M) &
+                 (fabsf(dz) <= M) & ((dx != 0.0f) | (dy != 0.0f) | (dz != 0.0f)) &
+                 (rays->tfar[i] > 0.0f);
+        valid[i] = -ok;
+    }
+    for (int i = 0; i < 16; i++) {
+        bool ok = valid[i] != 0;
         r.org_x[i] = ok ? r.org_x[i] : 0.0f;
         r.org_y[i] = ok ? r.org_y[i] : 0.0f;
         r.org_z[i] = ok ? r.org_z[i] : 0.0f;
         r.dir_x[i] = ok ? r.dir_x[i] : 0.0f;
         r.dir_y[i] = ok ? r.dir_y[i] : 0.0f;
         r.dir_z[i] = ok ? r.dir_z[i] : 1.0f;
+        /* The open far end (open_tfar): a positive tfar's bits minus one, the float just
+         * below it (FLT_MAX for +inf). */
+        union { float f; int32_t i; } below = {rays->tfar[i]};
+        below.i -= 1;
+        r.tfar[i] = ok ? below.f : 0.0f;
         r.tnear[i] = 0.0f;
-        r.tfar[i] = ok ? below : 0.0f;
         r.time[i] = 0.0f;
         r.mask[i] = 0xFFFFFFFFu;
-        r.id[i] = i;
+        r.id[i] = (unsigned)i;
         r.flags[i] = 0;
-        traced |= (uint32_t)ok << i;
     }
+    uint32_t traced = 0;
+    for (int i = 0; i < 16; i++)
+        traced |= (uint32_t)(valid[i] & 1) << i;
     if (!traced)
         return 0;
     /* The rays of a soft shadow share an origin and aim at one lamp; the coherent hint

@@ -1,8 +1,11 @@
 #include "lamp/shadow.h"
 
+#include <string.h>
+
 #include "qmc/qmc.h"
 
 #define LC_SHADOW_PI 3.14159265358979323846
+#define LC_SHADOW_SLICE (LC_SHADOW_MAX_ORIGINS + LC_SHADOW_BATCH - 1)
 
 /* Generates the distinct rays of one call in order 0, 1, 2, …: the Halton iterator can only
  * step forward, so rays are always produced sequentially. */
@@ -23,8 +26,12 @@ typedef struct lc_shadow_gen {
     uint32_t rot_next;
     double rot_c, rot_s;
     double turn_c[LC_SHADOW_BATCH + 1], turn_s[LC_SHADOW_BATCH + 1];
-    uint32_t basis_count; /* origins whose (ru, rv) are cached below */
-    lc_vec3 ru[LC_SHADOW_BATCH], rv[LC_SHADOW_BATCH];
+    /* The origins and their disc bases (ru, rv), repeated: entry m is origin
+     * m % origin_count, for m < origin_count + 15, so rays j … j + 15 read one contiguous
+     * slice starting at j % origin_count (straight loops again, whatever the count). */
+    float sx[LC_SHADOW_SLICE], sy[LC_SHADOW_SLICE], sz[LC_SHADOW_SLICE];
+    float ux[LC_SHADOW_SLICE], uy[LC_SHADOW_SLICE], uz[LC_SHADOW_SLICE];
+    float vx[LC_SHADOW_SLICE], vy[LC_SHADOW_SLICE], vz[LC_SHADOW_SLICE];
     uint32_t traced;  /* lanes handed to the callback */
 } lc_shadow_gen;
 
@@ -109,6 +116,22 @@ static void lc_shadow_disc(lc_shadow_gen *g, uint32_t j, uint32_t n, float *dx, 
     g->rot_next = j + n;
 }
 
+/* Fills the slice tables: origin o and its disc basis (when the rays end on the disc). */
+static void lc_shadow_origins_init(lc_shadow_gen *g)
+{
+    const lc_shadow_query *q = g->q;
+    uint32_t oc = q->origin_count;
+    for (uint32_t o = 0; o < oc; o++) {
+        lc_vec3 s = q->origins[o], ru = lc_v3(0, 0, 0), rv = lc_v3(0, 0, 0);
+        if (g->disc) lc_shadow_basis(q, s, &ru, &rv);
+        for (uint32_t m = o; m < oc + LC_SHADOW_BATCH - 1; m += oc) {
+            g->sx[m] = s.x, g->sy[m] = s.y, g->sz[m] = s.z;
+            g->ux[m] = ru.x, g->uy[m] = ru.y, g->uz[m] = ru.z;
+            g->vx[m] = rv.x, g->vy[m] = rv.y, g->vz[m] = rv.z;
+        }
+    }
+}
+
 /* Rays j … j + n − 1 as ray_shadow_qmc builds them: row l of b gets the start of ray j + l
  * (origins[(j + l) % origin_count]); (ex, ey, ez)[l] its end, the lamp position plus the
  * disc offset along that origin's (ru, rv). BI forms the tangent-plane offset first, then
@@ -118,48 +141,43 @@ static void lc_shadow_ends(lc_shadow_gen *g, uint32_t j, uint32_t n, lc_ray_batc
 {
     const lc_shadow_query *q = g->q;
     lc_vec3 lamp = q->lamp_position;
+    uint32_t o = q->origin_count == 1 ? 0 : j % q->origin_count;
+    const float *sx = g->sx + o, *sy = g->sy + o, *sz = g->sz + o;
+    for (uint32_t l = 0; l < n; l++) {
+        b->org_x[l] = sx[l];
+        b->org_y[l] = sy[l];
+        b->org_z[l] = sz[l];
+    }
+    if (!g->disc) {
+        for (uint32_t l = 0; l < n; l++) ex[l] = lamp.x, ey[l] = lamp.y, ez[l] = lamp.z;
+        return;
+    }
     float dx[LC_SHADOW_BATCH], dy[LC_SHADOW_BATCH];
-    if (g->disc) lc_shadow_disc(g, j, n, dx, dy);
-    if (q->origin_count == 1) { /* the common case, in straight loops */
-        lc_vec3 s = q->origins[0];
-        for (uint32_t l = 0; l < n; l++) {
-            b->org_x[l] = s.x;
-            b->org_y[l] = s.y;
-            b->org_z[l] = s.z;
-        }
-        if (!g->disc) {
-            for (uint32_t l = 0; l < n; l++) ex[l] = lamp.x, ey[l] = lamp.y, ez[l] = lamp.z;
-            return;
-        }
-        lc_vec3 ru = g->ru[0], rv = g->rv[0];
-        for (uint32_t l = 0; l < n; l++) {
-            ex[l] = lamp.x + (dx[l] * ru.x + dy[l] * rv.x);
-            ey[l] = lamp.y + (dx[l] * ru.y + dy[l] * rv.y);
-            ez[l] = lamp.z + (dx[l] * ru.z + dy[l] * rv.z);
+    lc_shadow_disc(g, j, n, dx, dy);
+    const float *ux = g->ux + o, *uy = g->uy + o, *uz = g->uz + o;
+    const float *vx = g->vx + o, *vy = g->vy + o, *vz = g->vz + o;
+    for (uint32_t l = 0; l < n; l++) {
+        ex[l] = lamp.x + (dx[l] * ux[l] + dy[l] * vx[l]);
+        ey[l] = lamp.y + (dx[l] * uy[l] + dy[l] * vy[l]);
+        ez[l] = lamp.z + (dx[l] * uz[l] + dy[l] * vz[l]);
+    }
+}
+
+/* blocked[l] = bit l of mask for l < n. */
+static void lc_shadow_store_bits(uint8_t *blocked, uint32_t mask, uint32_t n)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    if (n == LC_SHADOW_BATCH) {
+        /* Four bits at a time: nibble · 0x00204081 moves bit b to bit 8b (the other
+         * products land on distinct bits that the mask drops, so nothing carries). */
+        for (uint32_t k = 0; k < LC_SHADOW_BATCH / 4; k++) {
+            uint32_t bytes = (((mask >> (4 * k)) & 0xFu) * 0x00204081u) & 0x01010101u;
+            memcpy(blocked + 4 * k, &bytes, sizeof bytes);
         }
         return;
     }
-    uint32_t o = j % q->origin_count;
-    for (uint32_t l = 0; l < n; l++) {
-        lc_vec3 s = q->origins[o];
-        b->org_x[l] = s.x;
-        b->org_y[l] = s.y;
-        b->org_z[l] = s.z;
-        lc_vec3 e = lamp;
-        if (g->disc) {
-            lc_vec3 ru, rv;
-            if (o < g->basis_count) {
-                ru = g->ru[o];
-                rv = g->rv[o];
-            } else {
-                lc_shadow_basis(q, s, &ru, &rv);
-            }
-            e = lc_v3_add(lamp, lc_v3(dx[l] * ru.x + dy[l] * rv.x, dx[l] * ru.y + dy[l] * rv.y,
-                                      dx[l] * ru.z + dy[l] * rv.z));
-        }
-        ex[l] = e.x, ey[l] = e.y, ez[l] = e.z;
-        if (++o == q->origin_count) o = 0;
-    }
+#endif
+    for (uint32_t l = 0; l < n; l++) blocked[l] = (uint8_t)((mask >> l) & 1u);
 }
 
 /* Traces distinct rays [from, to) in batches of at most 16 lanes and stores 0/1 per ray.
@@ -204,7 +222,7 @@ static void lc_shadow_trace(lc_shadow_gen *g, uint32_t from, uint32_t to, uint8_
             if (any_empty)
                 for (uint32_t l = 0; l < lanes; l++) blocked[j + idx[l]] = (uint8_t)((mask >> l) & 1u);
             else
-                for (uint32_t l = 0; l < n; l++) blocked[j + l] = (uint8_t)((mask >> l) & 1u);
+                lc_shadow_store_bits(blocked + j, mask, n);
             g->traced += lanes;
         }
         j += n;
@@ -220,7 +238,8 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
         stats->bi_samples = 0;
         stats->early_exit = false;
     }
-    if (!query || !query->lamp || !query->origins || query->origin_count == 0 || !occluded)
+    if (!query || !query->lamp || !query->origins || query->origin_count == 0 ||
+        query->origin_count > LC_SHADOW_MAX_ORIGINS || !occluded)
         return 1.0f;
 
     const lc_lamp *lamp = query->lamp;
@@ -234,7 +253,7 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
     g.disc = do_soft && g.soft_size != 0.0f;
     g.halton = lamp->shadow_ray_sample_method != LC_SHADOW_CONSTANT_QMC;
     g.traced = 0;
-    g.basis_count = 0;
+    lc_shadow_origins_init(&g);
     if (g.disc) {
         if (g.halton) {
             lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
@@ -242,11 +261,6 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
             g.offset = lc_qmc_hammersley_offset(&query->key);
             lc_shadow_turn_init(&g);
         }
-        uint32_t nb = query->origin_count < g.max ? query->origin_count : g.max;
-        if (nb > LC_SHADOW_BATCH) nb = LC_SHADOW_BATCH;
-        for (uint32_t o = 0; o < nb; o++)
-            lc_shadow_basis(query, query->origins[o], &g.ru[o], &g.rv[o]);
-        g.basis_count = nb;
     }
 
     /* Without the disc, ray n is ray n mod origin_count (same start, end at the lamp):
@@ -265,9 +279,17 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
     lc_shadow_trace(&g, 0, first, blocked, occluded, ctx);
     uint32_t have = first;
 
-    /* Replay ray_shadow_qmc's loop over the traced results. */
+    /* Replay ray_shadow_qmc's loop over the traced results. Without the exit rule and with
+     * every ray distinct (all traced above), the loop's float sum of ones is the count,
+     * exactly (below 2^24). */
     float fac = 0.0f;
     uint32_t n = 0;
+    if (!adaptive && !periodic) {
+        uint32_t count = 0;
+        for (uint32_t k = 0; k < g.max; k++) count += blocked[k];
+        fac = (float)count;
+        n = g.max;
+    }
     while (n < g.max) {
         uint32_t j = periodic ? n % query->origin_count : n;
         if (j >= have) {

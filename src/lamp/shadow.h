@@ -30,6 +30,7 @@
 enum {
     LC_SHADOW_BATCH = LC_RAY_BATCH_MAX, /* rays per callback call, at most: 16 */
     LC_SHADOW_MAX_SAMPLES = 16,    /* shadow_ray_samples is clamped to 1 … this */
+    LC_SHADOW_MAX_ORIGINS = 16,    /* origin_count at most: one per OSA sample, BI's 16 */
     LC_SHADOW_MAX_RAYS = 16 * 16 + 1 /* max of one call: tot/osa + 1 with osa = 1 */
 };
 
@@ -53,7 +54,7 @@ typedef struct lc_shadow_query {
                               * origins of ray_shadow_jittered_coords in BI's visit order
                               * (the caller builds them); ray n starts at
                               * origins[n % origin_count] */
-    uint32_t origin_count;   /* ≥ 1 */
+    uint32_t origin_count;   /* 1 … LC_SHADOW_MAX_ORIGINS */
     bool face_full_osa;      /* the face is shaded with Full OSA (R_FULL_OSA) */
     uint32_t osa;            /* OSA samples per pixel, 0 = OSA off */
     lc_rng_key key;          /* (seed, pixel, shading sample, lamp) of this call */
@@ -83,7 +84,8 @@ uint32_t lc_shadow_max_samples(const lc_shadow_query *query);
  * accepts 0 < t < dist only) and is not handed to the callback.
  *
  * `stats` may be NULL; when given it is overwritten (not accumulated). A NULL query, lamp,
- * origins or callback, or origin_count 0, returns 1 with zero stats and calls nothing.
+ * origins or callback, or origin_count 0 or above LC_SHADOW_MAX_ORIGINS, returns 1 with zero
+ * stats and calls nothing.
  * Thread-safe as described at the top. */
 float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_fn occluded,
                                void *ctx, lc_shadow_stats *stats);

@@ -157,6 +157,7 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     uint64_t pixel = (uint64_t)(c->sy + 1) * (uint64_t)(state->width + 2) + (uint64_t)(c->sx + 1);
     q.key = lc_rng_key_make(state->scene->render.seed, pixel, c->sample, (uint32_t)lamp_index);
 
+    _Static_assert((int)LC_OSA_MAX <= (int)LC_SHADOW_MAX_ORIGINS, "one shadow origin per OSA sample");
     lc_vec3 origins[LC_OSA_MAX];
     uint32_t n = 0;
     int covered = __builtin_popcount(c->mask);

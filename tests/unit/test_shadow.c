@@ -552,6 +552,16 @@ static void test_bad_input(void)
     q.origin_count = 1;
     CHECK(run(&q, &f, &st) == 1.0f);
     CHECK(f.calls == 0);
+    /* more origins than OSA samples can exist (16) is refused like no origin at all */
+    lc_vec3 many[LC_SHADOW_MAX_ORIGINS + 1];
+    for (int i = 0; i <= LC_SHADOW_MAX_ORIGINS; i++) many[i] = lc_v3((float)i, 0, 0);
+    q.origins = many;
+    q.origin_count = LC_SHADOW_MAX_ORIGINS + 1;
+    CHECK(run(&q, &f, &st) == 1.0f);
+    CHECK(f.calls == 0 && st.rays == 0 && st.rays_traced == 0);
+    q.origin_count = LC_SHADOW_MAX_ORIGINS;
+    run(&q, &f, &st);
+    CHECK(f.calls > 0 && st.rays > 0);
 }
 
 int main(void)
