@@ -44,8 +44,25 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-# cairo draws `lucerna falloff --plot` (SVG and PNG); only the command links it.
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# cairo draws `lucerna falloff --plot` (SVG and PNG); the command opens it when it plots.
+pkg_check_modules(CAIRO REQUIRED cairo)
+
+# The SONAME of the shared library `lib` matching `pattern` in the list `libs`, for dlopen:
+# assimp and cairo are opened when needed, not linked (docs/performance.md: start-up).
+function(lc_soname out pattern libs)
+  foreach(lib ${libs})
+    if(lib MATCHES "${pattern}")
+      execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${lib} OUTPUT_VARIABLE dump ERROR_QUIET)
+      string(REGEX MATCH "SONAME +([^\n ]+)" m "${dump}")
+      if(CMAKE_MATCH_1)
+        set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+        return()
+      endif()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "cannot read the SONAME of ${pattern} in ${libs}")
+endfunction()
+lc_soname(LC_CAIRO_SONAME "cairo" "${CAIRO_LINK_LIBRARIES}")
 
 # One static library per layer (src/<module>/CMakeLists.txt); dependencies point downward
 # only, so lucerna_lamp (core + qmc + lamp) links against libc and libm alone.
@@ -85,7 +102,10 @@ add_executable(lucerna_cli ${LC_CLI_SRC})
 set_target_properties(lucerna_cli PROPERTIES OUTPUT_NAME lucerna)
 target_compile_options(lucerna_cli PRIVATE ${LC_WARNINGS})
 target_compile_definitions(lucerna_cli PRIVATE LC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lucerna_cli PRIVATE lucerna PkgConfig::CAIRO)
+target_link_libraries(lucerna_cli PRIVATE lucerna ${CMAKE_DL_LIBS})
+# cairo's headers only: cairo_dl.c opens the library when a plot is drawn.
+target_include_directories(lucerna_cli SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
+target_compile_definitions(lucerna_cli PRIVATE LC_CAIRO_SONAME="${LC_CAIRO_SONAME}")
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,6 +3,7 @@
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <dlfcn.h>
 #include <errno.h>
 #include <signal.h>
 #include <sys/types.h>
@@ -344,6 +345,33 @@ static lc_status check_header(const char *path, FILE *fp, lc_diag *diag)
     return st;
 }
 
+/* assimp is opened when a mesh file is imported (in the import child), not linked: with its
+ * dependencies it cost every run ~5 ms of start-up on the benchmark machine, scenes without
+ * mesh files included. The types come from assimp's own header. */
+typedef struct assimp_api {
+    __typeof__(aiImportFile) *import_file;
+    __typeof__(aiGetErrorString) *get_error_string;
+    __typeof__(aiReleaseImport) *release_import;
+} assimp_api;
+
+static lc_status assimp_open(assimp_api *api, const char *path, lc_diag *diag)
+{
+    void *lib = dlopen(LC_ASSIMP_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (lib) {
+        /* POSIX's way to store dlsym's object pointer into a function pointer. */
+        *(void **)&api->import_file = dlsym(lib, "aiImportFile");
+        *(void **)&api->get_error_string = dlsym(lib, "aiGetErrorString");
+        *(void **)&api->release_import = dlsym(lib, "aiReleaseImport");
+        if (api->import_file && api->get_error_string && api->release_import)
+            return LC_OK;
+    }
+    const char *why = dlerror();
+    return lc_diag_set(diag, LC_ERROR_IO, NULL, 0, 0, NULL,
+                       "cannot import mesh file \"%s\": the mesh importer %s cannot be loaded (%s); "
+                       "install assimp (Debian: libassimp5)", path, LC_ASSIMP_SONAME,
+                       why ? why : "symbols missing");
+}
+
 /* The import proper, in this process. */
 static lc_status import_here(const char *path, lc_mesh *out, lc_diag *diag)
 {
@@ -356,10 +384,14 @@ static lc_status import_here(const char *path, lc_mesh *out, lc_diag *diag)
     fclose(fp);
     if (pre != LC_OK)
         return pre;
+    assimp_api ai;
+    lc_status loaded = assimp_open(&ai, path, diag);
+    if (loaded != LC_OK)
+        return loaded;
     /* No aiProcess_Triangulate: it would split quads, which BI keeps. */
-    const struct aiScene *scene = aiImportFile(path, 0);
+    const struct aiScene *scene = ai.import_file(path, 0);
     if (!scene) {
-        const char *why = aiGetErrorString();
+        const char *why = ai.get_error_string();
         return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
                            "cannot import mesh file \"%s\": %s", path,
                            why && why[0] ? why : "unknown format or corrupt file");
@@ -374,7 +406,7 @@ static lc_status import_here(const char *path, lc_mesh *out, lc_diag *diag)
     else
         for (unsigned i = 0; i < scene->mNumMeshes && st == LC_OK; i++)
             st = add_instance(&b, scene->mMeshes[i], &axes, diag);
-    aiReleaseImport(scene);
+    ai.release_import(scene);
     free(b.remap);
     free(b.table);
     if (st == LC_OK && b.mesh.face_count == 0)

@@ -1,8 +1,6 @@
 /* Falloff plots with cairo: the layout and axis mapping of plot.h, SVG and PNG output. */
 #include "plot.h"
 
-#include <cairo-svg.h>
-#include <cairo.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -11,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cairo_dl.h"
 #include "core/diag.h"
 
 /* Tableau 10, without its grey and olive (too close to the grid and to orange). */
@@ -141,34 +140,34 @@ static void plot_rgb(cairo_t *cr, int color)
 {
     const unsigned char *c = LC_PLOT_PALETTE[((color % LC_PLOT_PALETTE_SIZE) + LC_PLOT_PALETTE_SIZE) %
                                              LC_PLOT_PALETTE_SIZE];
-    cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+    lc_cairo.cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
 }
 
 static void plot_font(cairo_t *cr, double size, bool bold)
 {
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+    lc_cairo.cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, size);
+    lc_cairo.cairo_set_font_size(cr, size);
 }
 
 static double plot_text_width(cairo_t *cr, const char *text)
 {
     cairo_text_extents_t e;
-    cairo_text_extents(cr, text, &e);
+    lc_cairo.cairo_text_extents(cr, text, &e);
     return e.x_advance;
 }
 
 /* Text with its baseline at y, anchored left (0), centred (0.5) or right (1) at x. */
 static void plot_text(cairo_t *cr, const char *text, double x, double y, double anchor)
 {
-    cairo_move_to(cr, x - anchor * plot_text_width(cr, text), y);
-    cairo_show_text(cr, text);
+    lc_cairo.cairo_move_to(cr, x - anchor * plot_text_width(cr, text), y);
+    lc_cairo.cairo_show_text(cr, text);
 }
 
 static void plot_dash(cairo_t *cr, bool dashed, double s)
 {
     const double dash[2] = {7.0 * s, 4.0 * s};
-    cairo_set_dash(cr, dash, dashed ? 2 : 0, 0.0);
+    lc_cairo.cairo_set_dash(cr, dash, dashed ? 2 : 0, 0.0);
 }
 
 static void plot_curve_path(cairo_t *cr, const lc_plot_axes *a, const lc_plot_curve *cv)
@@ -181,10 +180,10 @@ static void plot_curve_path(cairo_t *cr, const lc_plot_axes *a, const lc_plot_cu
         }
         double x = plot_px(a, cv->x[i]), y = plot_py(a, cv->y[i]);
         if (down) {
-            cairo_line_to(cr, x, y);
+            lc_cairo.cairo_line_to(cr, x, y);
         } else {
-            cairo_move_to(cr, x, y);
-            cairo_line_to(cr, x, y); /* a lone point shows as a dot (round caps) */
+            lc_cairo.cairo_move_to(cr, x, y);
+            lc_cairo.cairo_line_to(cr, x, y); /* a lone point shows as a dot (round caps) */
             down = true;
         }
     }
@@ -264,23 +263,23 @@ static void plot_legend(cairo_t *cr, const lc_plot *plot, const lc_plot_axes *a)
         }
     }
 
-    cairo_rectangle(cr, best.x, best.y, best.w, best.h);
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, 1.0 * s);
-    cairo_stroke(cr);
+    lc_cairo.cairo_rectangle(cr, best.x, best.y, best.w, best.h);
+    lc_cairo.cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.9);
+    lc_cairo.cairo_fill_preserve(cr);
+    lc_cairo.cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    lc_cairo.cairo_set_line_width(cr, 1.0 * s);
+    lc_cairo.cairo_stroke(cr);
     for (int c = 0; c < plot->curve_count; c++) {
         const lc_plot_curve *cv = &plot->curves[c];
         double y = best.y + pad + (c + 0.5) * row;
         plot_rgb(cr, cv->color);
-        cairo_set_line_width(cr, 2.0 * s);
+        lc_cairo.cairo_set_line_width(cr, 2.0 * s);
         plot_dash(cr, cv->dashed, s);
-        cairo_move_to(cr, best.x + pad, y);
-        cairo_line_to(cr, best.x + pad + swatch, y);
-        cairo_stroke(cr);
+        lc_cairo.cairo_move_to(cr, best.x + pad, y);
+        lc_cairo.cairo_line_to(cr, best.x + pad + swatch, y);
+        lc_cairo.cairo_stroke(cr);
         plot_dash(cr, false, s);
-        cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+        lc_cairo.cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
         plot_text(cr, cv->label, best.x + pad + swatch + gap, y + 0.36 * font, 0.0);
     }
 }
@@ -292,10 +291,10 @@ static void plot_draw(cairo_t *cr, const lc_plot *plot)
     double s = a.scale;
     char label[64];
 
-    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-    cairo_paint(cr);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    lc_cairo.cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+    lc_cairo.cairo_paint(cr);
+    lc_cairo.cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    lc_cairo.cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
     plot_ticks xt = plot_ticks_of(a.x_min, a.x_max, (a.right - a.left) / (90.0 * s));
     plot_ticks yt = plot_ticks_of(a.y_min, a.y_max, (a.bottom - a.top) / (50.0 * s));
@@ -303,54 +302,54 @@ static void plot_draw(cairo_t *cr, const lc_plot *plot)
     /* The grid, one path. */
     for (long k = xt.first; k <= xt.last; k++) {
         double x = plot_px(&a, (double)k * xt.step);
-        cairo_move_to(cr, x, a.top);
-        cairo_line_to(cr, x, a.bottom);
+        lc_cairo.cairo_move_to(cr, x, a.top);
+        lc_cairo.cairo_line_to(cr, x, a.bottom);
     }
     for (long k = yt.first; k <= yt.last; k++) {
         double y = plot_py(&a, (double)k * yt.step);
-        cairo_move_to(cr, a.left, y);
-        cairo_line_to(cr, a.right, y);
+        lc_cairo.cairo_move_to(cr, a.left, y);
+        lc_cairo.cairo_line_to(cr, a.right, y);
     }
-    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-    cairo_set_line_width(cr, 1.0 * s);
-    cairo_stroke(cr);
+    lc_cairo.cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    lc_cairo.cairo_set_line_width(cr, 1.0 * s);
+    lc_cairo.cairo_stroke(cr);
 
     /* The curves, clipped to the plot rectangle widened by their width (a curve along y = 0
      * stays whole). */
-    cairo_save(cr);
-    cairo_rectangle(cr, a.left - 2.0 * s, a.top - 2.0 * s, a.right - a.left + 4.0 * s,
+    lc_cairo.cairo_save(cr);
+    lc_cairo.cairo_rectangle(cr, a.left - 2.0 * s, a.top - 2.0 * s, a.right - a.left + 4.0 * s,
                     a.bottom - a.top + 4.0 * s);
-    cairo_clip(cr);
-    cairo_set_line_width(cr, 2.0 * s);
+    lc_cairo.cairo_clip(cr);
+    lc_cairo.cairo_set_line_width(cr, 2.0 * s);
     for (int c = 0; c < plot->curve_count; c++) {
         plot_rgb(cr, plot->curves[c].color);
         plot_dash(cr, plot->curves[c].dashed, s);
         /* Butt caps keep the gaps of a dashed curve open. */
-        cairo_set_line_cap(cr, plot->curves[c].dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
+        lc_cairo.cairo_set_line_cap(cr, plot->curves[c].dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
         plot_curve_path(cr, &a, &plot->curves[c]);
-        cairo_stroke(cr);
+        lc_cairo.cairo_stroke(cr);
     }
-    cairo_restore(cr);
+    lc_cairo.cairo_restore(cr);
 
     /* The frame and the tick marks, one path. */
-    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-    cairo_set_line_width(cr, 1.0 * s);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
-    cairo_rectangle(cr, a.left, a.top, a.right - a.left, a.bottom - a.top);
+    lc_cairo.cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    lc_cairo.cairo_set_line_width(cr, 1.0 * s);
+    lc_cairo.cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    lc_cairo.cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+    lc_cairo.cairo_rectangle(cr, a.left, a.top, a.right - a.left, a.bottom - a.top);
     for (long k = xt.first; k <= xt.last; k++) {
         double x = plot_px(&a, (double)k * xt.step);
-        cairo_move_to(cr, x, a.bottom);
-        cairo_line_to(cr, x, a.bottom + 5.0 * s);
+        lc_cairo.cairo_move_to(cr, x, a.bottom);
+        lc_cairo.cairo_line_to(cr, x, a.bottom + 5.0 * s);
     }
     for (long k = yt.first; k <= yt.last; k++) {
         double y = plot_py(&a, (double)k * yt.step);
-        cairo_move_to(cr, a.left, y);
-        cairo_line_to(cr, a.left - 5.0 * s, y);
+        lc_cairo.cairo_move_to(cr, a.left, y);
+        lc_cairo.cairo_line_to(cr, a.left - 5.0 * s, y);
     }
-    cairo_stroke(cr);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    lc_cairo.cairo_stroke(cr);
+    lc_cairo.cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    lc_cairo.cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
     /* Tick numbers. */
     double font = 12.0 * s;
@@ -369,11 +368,11 @@ static void plot_draw(cairo_t *cr, const lc_plot *plot)
     /* Axis names and title. */
     plot_font(cr, 13.0 * s, false);
     plot_text(cr, plot->x_label, 0.5 * (a.left + a.right), a.bottom + 8.0 * s + font + 20.0 * s, 0.5);
-    cairo_save(cr);
-    cairo_translate(cr, fmax(a.left - 8.0 * s - y_numbers_w - 8.0 * s, 14.0 * s), 0.5 * (a.top + a.bottom));
-    cairo_rotate(cr, -0.5 * PLOT_PI);
+    lc_cairo.cairo_save(cr);
+    lc_cairo.cairo_translate(cr, fmax(a.left - 8.0 * s - y_numbers_w - 8.0 * s, 14.0 * s), 0.5 * (a.top + a.bottom));
+    lc_cairo.cairo_rotate(cr, -0.5 * PLOT_PI);
     plot_text(cr, plot->y_label, 0.0, 0.0, 0.5);
-    cairo_restore(cr);
+    lc_cairo.cairo_restore(cr);
     plot_font(cr, 15.0 * s, true);
     plot_text(cr, plot->title, 0.5 * (a.left + a.right), 0.5 * a.top + 5.0 * s, 0.5);
 
@@ -508,7 +507,7 @@ static lc_status plot_cairo_error(lc_diag *diag, const char *path, cairo_status_
                        : st == CAIRO_STATUS_INVALID_STRING ? LC_ERROR_INVALID
                                                            : LC_ERROR_INTERNAL;
     return lc_diag_set(diag, status, path, 0, 0, NULL, "cannot draw '%s': cairo: %s%s", path,
-                       cairo_status_to_string(st),
+                       lc_cairo.cairo_status_to_string(st),
                        st == CAIRO_STATUS_INVALID_STRING ? " (a label or title is not UTF-8)" : "");
 }
 
@@ -557,23 +556,27 @@ lc_status lc_plot_write(const lc_plot *plot, const char *path, lc_diag *diag)
                                "cannot write '%s': curve %d has no label or no points", path, c + 1);
     }
 
+    lc_status opened = lc_cairo_open(diag);
+    if (opened != LC_OK)
+        return opened;
+
     plot_buffer svg = {NULL, 0, 0};
     cairo_surface_t *surface =
         format == LC_PLOT_FORMAT_SVG
-            ? cairo_svg_surface_create_for_stream(plot_buffer_sink, &svg, plot->width, plot->height)
-            : cairo_image_surface_create(CAIRO_FORMAT_RGB24, plot->width, plot->height);
-    cairo_t *cr = cairo_create(surface);
+            ? lc_cairo.cairo_svg_surface_create_for_stream(plot_buffer_sink, &svg, plot->width, plot->height)
+            : lc_cairo.cairo_image_surface_create(CAIRO_FORMAT_RGB24, plot->width, plot->height);
+    cairo_t *cr = lc_cairo.cairo_create(surface);
     plot_draw(cr, plot);
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
+    cairo_status_t st = lc_cairo.cairo_status(cr);
+    lc_cairo.cairo_destroy(cr);
     if (st == CAIRO_STATUS_SUCCESS) {
-        cairo_surface_flush(surface);
+        lc_cairo.cairo_surface_flush(surface);
         if (format == LC_PLOT_FORMAT_SVG)
-            cairo_surface_finish(surface); /* writes the document into `svg` */
-        st = cairo_surface_status(surface);
+            lc_cairo.cairo_surface_finish(surface); /* writes the document into `svg` */
+        st = lc_cairo.cairo_surface_status(surface);
     }
     if (st != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(surface);
+        lc_cairo.cairo_surface_destroy(surface);
         free(svg.data);
         return plot_cairo_error(diag, path, st);
     }
@@ -584,19 +587,19 @@ lc_status lc_plot_write(const lc_plot *plot, const char *path, lc_diag *diag)
         if (format == LC_PLOT_FORMAT_SVG) {
             plot_write_svg(&tmp, plot, &svg);
         } else {
-            st = cairo_surface_write_to_png_stream(surface, plot_png_sink, &tmp);
+            st = lc_cairo.cairo_surface_write_to_png_stream(surface, plot_png_sink, &tmp);
             if (st != CAIRO_STATUS_SUCCESS && !tmp.err) {
                 plot_tmp_finish(&tmp, path, false, diag);
-                cairo_surface_destroy(surface);
+                lc_cairo.cairo_surface_destroy(surface);
                 return plot_cairo_error(diag, path, st);
             }
         }
         status = plot_tmp_finish(&tmp, path, true, diag);
     }
-    cairo_surface_destroy(surface);
+    lc_cairo.cairo_surface_destroy(surface);
     free(svg.data);
     /* No cairo object is left: drop cairo's font caches (and the fontconfig patterns they
      * hold), so a leak checker sees a clean exit. */
-    cairo_debug_reset_static_data();
+    lc_cairo.cairo_debug_reset_static_data();
     return status;
 }
