@@ -131,6 +131,7 @@ typedef struct lc_image_tmpfile {
     char path[4096];
     int fd;
     FILE *fp; /* set by lc_image_tmp_stream; then owns fd */
+    char *buffer; /* fp's buffer, freed after fclose */
 } lc_image_tmpfile;
 
 /* Creates ".<name>.XXXXXX" in the folder of `target` (mkstemp). */
