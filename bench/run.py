@@ -30,8 +30,8 @@ SHADOWS = {
             "objects.Lamp.lamp.shadow_ray_sample_method=CONSTANT_QMC"],
     "a16": ["objects.Lamp.lamp.shadow_ray_samples=16",
             "objects.Lamp.lamp.shadow_ray_sample_method=ADAPTIVE_QMC"],
-    # not timed against anything: Halton with the exit rule off (all 256 rays), the floor of
-    # the error metric (Halton against Hammersley points at 256 rays)
+    # Halton with the exit rule off: all 256 rays of the Adaptive QMC sampler, the reference
+    # its early exit is measured against (as POV's adaptive image against its 256-ray one)
     "a16t0": ["objects.Lamp.lamp.shadow_ray_samples=16",
               "objects.Lamp.lamp.shadow_ray_sample_method=ADAPTIVE_QMC",
               "objects.Lamp.lamp.shadow_adaptive_threshold=0"],
@@ -41,6 +41,11 @@ POV_LIGHT = {"hard": 0, "c16": 1, "a16": 2}
 # OSA 8 against POV's non-adaptive supersampling: method 1, threshold 0, a 3 × 3 grid (9
 # samples) wherever a pixel differs from its neighbours at all.
 POV_AA = {"osa0": ["-A"], "osa8": ["+A0.0", "+AM1", "+R3"]}
+
+# The converged references of the absolute error (OSA off only): Lucerna's 256-ray Constant
+# QMC image averaged over REF_SEEDS seeds (4096 rays a pixel); POV's area light at 64 x 64.
+REF_SEEDS = 16
+POV_REF_GRID = 64
 
 # The big scenes: the receding spheres with finer UV spheres (6 · 2·S·(R − 1) triangles + 2).
 BIG = {"tri1m": (420, 200), "tri10m": (1250, 668)}
@@ -266,26 +271,56 @@ def main():
                            "peak_rss_bytes": rss, "bytes_per_triangle": round(rss / tris, 1) if tris else None,
                            "load1": load1}, log)
 
-    # Errors of the adaptive images against the 256-ray ones of the same renderer.
+    # Errors of the adaptive images against the 256-ray ones of the same sampler: Lucerna's
+    # Adaptive QMC with the exit rule off (threshold 0), POV's area light without adaptive.
     errors = {}
     for osa in OSA:
-        _, _, ref = read_pfm(images[("c16", osa)])
         _, _, ada = read_pfm(images[("a16", osa)])
-        errors[("lucerna", osa)] = mean_abs_error(ada, ref)
         _, _, t0 = read_pfm(images[("a16t0", osa)])
-        errors[("lucerna-halton256", osa)] = mean_abs_error(t0, ref)
+        errors[("lucerna", osa)] = mean_abs_error(ada, t0)
         if ("pov", "c16", osa) in images and os.path.exists(images[("pov", "c16", osa)]):
             _, _, pref = read_ppm16(images[("pov", "c16", osa)])
             _, _, pada = read_ppm16(images[("pov", "a16", osa)])
             errors[("povray", osa)] = mean_abs_error(pada, pref)
     for (tool, osa), e in errors.items():
-        emit(results, {"case": "spheres-a16-%s" % osa, "tool": tool, "mean_abs_error_vs_256": float("%.4g" % e)}, log)
+        emit(results, {"case": "spheres-a16-%s" % osa, "tool": tool, "reference": "256 rays, same sampler",
+                       "mean_abs_error": float("%.4g" % e)}, log)
+
+    # Absolute errors against converged references (OSA off).
+    absolute = {}
+    acc = None
+    for seed in range(REF_SEEDS):
+        img = os.path.join(args.out, "lucerna-ref-%d.pfm" % seed)
+        subprocess.run([lucerna, "render", SPHERES, "-o", img, "--threads", "2"] +
+                       sets_args(SHADOWS["c16"] + OSA["osa0"] + ["render.seed=%d" % (seed + 1)]),
+                       check=True, capture_output=True)
+        _, _, px = read_pfm(img)
+        acc = list(px) if acc is None else [a + b for a, b in zip(acc, px)]
+        os.unlink(img)
+    ref = [a / REF_SEEDS for a in acc]
+    for sh in ("c16", "a16", "a16t0"):
+        _, _, px = read_pfm(images[(sh, "osa0")])
+        absolute[("lucerna", sh)] = mean_abs_error(px, ref)
+    if povray and not args.no_pov:
+        img = os.path.join(args.out, "pov-ref-osa0.ppm")
+        subprocess.run([povray, "+I" + POV_SCENE, "+O" + img, "+W640", "+H360", "-D", "-V", "+FP16",
+                        "File_Gamma=1.0", "+WT2", "+L" + os.path.join(args.out, "pov-spheres"),
+                        "Declare=LIGHT=1", "Declare=GRID=%d" % POV_REF_GRID] + POV_AA["osa0"],
+                       check=True, capture_output=True)
+        _, _, pref = read_ppm16(img)
+        for sh in ("c16", "a16"):
+            _, _, px = read_ppm16(images[("pov", sh, "osa0")])
+            absolute[("povray", sh)] = mean_abs_error(px, pref)
+    for (tool, sh), e in absolute.items():
+        emit(results, {"case": "spheres-%s-osa0" % sh, "tool": tool,
+                       "reference": "converged (Lucerna: %d seeds x 256 rays; POV: %d x %d)"
+                       % (REF_SEEDS, POV_REF_GRID, POV_REF_GRID), "mean_abs_error": float("%.4g" % e)}, log)
 
     emit(results, {"case": "machine", "uptime_end": uptime()}, log)
-    table(results, errors)
+    table(results, errors, absolute)
 
 
-def table(results, errors):
+def table(results, errors, absolute):
     def find(case, tool, threads=None, mode=None):
         for r in results:
             if r.get("case") == case and r.get("tool") == tool and \
@@ -328,12 +363,13 @@ def table(results, errors):
         el, ep = errors.get(("lucerna", osa)), errors.get(("povray", osa))
         if luc and pov and el is not None and ep is not None:
             row("a16 %s 2t: Lucerna Adaptive QMC vs POV adaptive 1" % osa,
-                "wall %.2f s vs %.2f s; mean |err| vs 256 rays %.3g vs %.3g" % (luc["wall"], pov["wall"], el, ep),
+                "wall %.2f s vs %.2f s; mean |err| vs own 256 rays %.3g vs %.3g" % (luc["wall"], pov["wall"], el, ep),
                 "faster and lower error", luc["wall"] < pov["wall"] and el < ep)
-            eh = errors.get(("lucerna-halton256", osa))
-            if eh is not None:
-                row("a16 %s: Lucerna Halton 256 rays (threshold 0) vs Constant 256" % osa,
-                    "mean |err| %.3g (the metric's floor for Lucerna)" % eh, "-", None)
+    for sh, what in (("a16", "adaptive"), ("c16", "256 rays")):
+        al, ap = absolute.get(("lucerna", sh)), absolute.get(("povray", sh))
+        if al is not None and ap is not None:
+            row("%s osa0: mean |err| vs converged, Lucerna vs POV (%s)" % (sh, what), "%.3g vs %.3g" % (al, ap),
+                "-", None)
     for sh in ("hard", "c16", "a16"):
         for osa in OSA:
             a, b = find("spheres-%s-%s" % (sh, osa), "lucerna", 1), find("spheres-%s-%s" % (sh, osa), "lucerna", 2)

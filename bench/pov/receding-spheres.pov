@@ -4,11 +4,13 @@
 //   0  point light (hard shadows)
 //   1  area_light 16 x 16 circular orient, no adaptive: all 256 shadow rays
 //   2  the same with adaptive 1
+// Declare=GRID=N makes the area light N x N (the converged reference of bench/run.py: 64).
 // BI Inverse Linear with Dist D and energy E is E·D/(D + r); POV's fade is
 // 2 / (1 + (r / fade_distance)^fade_power), so fade_distance D fade_power 1 at colour E/2.
 #version 3.7;
 #ifndef (LIGHT) #declare LIGHT = 0; #end
 #ifndef (SOFT) #declare SOFT = 1.0; #end   // BI Soft Size: the disc diameter
+#ifndef (GRID) #declare GRID = 16; #end
 
 global_settings { assumed_gamma 1.0 ambient_light 0 max_trace_level 1 }
 background { rgb <0.05, 0.05, 0.08> }
@@ -29,7 +31,7 @@ light_source {
   fade_distance 20
   fade_power 1
 #if (LIGHT >= 1)
-  area_light <SOFT, 0, 0>, <0, 0, SOFT>, 16, 16
+  area_light <SOFT, 0, 0>, <0, 0, SOFT>, GRID, GRID
   circular
   orient
 #if (LIGHT = 2)
