@@ -88,21 +88,34 @@ static void sky_color(const lc_render_state *state, float xs, float ys, float ou
         out[c] = (1.0f - b) * w->horizon_color[c] + b * w->zenith_color[c];
 }
 
-/* Where the view ray through BI position (xs, ys) meets the plane through `a` with normal
- * `fn` (`shade_input_calc_viewco`); `fallback_t` for a ray parallel to the plane. */
+/* Where the view ray (org, dir) meets the plane through `a` with normal `fn`
+ * (`shade_input_calc_viewco`); `fallback_t` for a ray parallel to the plane. */
+static lc_vec3 plane_point_on_ray(lc_vec3 org, lc_vec3 dir, lc_vec3 a, lc_vec3 fn, float fallback_t)
+{
+    float denom = lc_v3_dot(fn, dir);
+    float t = denom != 0.0f ? lc_v3_dot(lc_v3_sub(a, org), fn) / denom : fallback_t;
+    if (!isfinite(t))
+        t = fallback_t;
+    return lc_v3_add(org, lc_v3_scale(dir, t));
+}
+
+/* The same for the view ray through BI position (xs, ys); its direction in *dir. */
 static lc_vec3 plane_point(const lc_render_state *state, float xs, float ys, lc_vec3 a, lc_vec3 fn,
                            float fallback_t, lc_vec3 *dir)
 {
     lc_camera_ray ray;
     lc_camera_ray_at(&state->camera, xs, ys, NULL, &ray);
-    float denom = lc_v3_dot(fn, ray.dir);
-    float t = denom != 0.0f ? lc_v3_dot(lc_v3_sub(a, ray.origin), fn) / denom : fallback_t;
-    if (!isfinite(t))
-        t = fallback_t;
     if (dir)
         *dir = ray.dir;
-    return lc_v3_add(ray.origin, lc_v3_scale(ray.dir, t));
+    return plane_point_on_ray(ray.origin, ray.dir, a, fn, fallback_t);
 }
+
+/* The world-space view rays of a pixel's OSA samples, as source_pixel_osa traced them. The
+ * shading point and the shadow origins under sample s lie on ray s (the same (xs, ys), so
+ * the same ray): they are taken from here instead of being computed again. */
+typedef struct pixel_rays {
+    lc_vec3 org[LC_OSA_MAX], dir[LC_OSA_MAX];
+} pixel_rays;
 
 /* One shading sample: what the shadow callback needs to know about it. */
 typedef struct shade_ctx {
@@ -114,6 +127,7 @@ typedef struct shade_ctx {
     lc_vec3 plane_a, plane_n;       /* the face plane */
     bool owned;                     /* count its work */
     lc_tile_counts *counts;
+    const pixel_rays *rays;         /* the pixel's OSA view rays, or NULL */
 } shade_ctx;
 
 typedef struct occlusion_ctx {
@@ -161,15 +175,13 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     lc_vec3 origins[LC_OSA_MAX];
     uint32_t n = 0;
     int covered = __builtin_popcount(c->mask);
-    if (state->use_osa && covered > 1 && (uint32_t)covered <= lc_shadow_max_samples(&q)) {
+    /* Several covered samples come only from source_pixel_osa, which passes its rays. */
+    if (state->use_osa && covered > 1 && c->rays && (uint32_t)covered <= lc_shadow_max_samples(&q)) {
         for (int i = 0; i < state->osa.count; i++) {
             int s = state->osa.shadow_order[i];
-            if (!(c->mask & (1u << s)))
-                continue;
-            float xs, ys;
-            lc_camera_sample_position(&state->camera, c->sx, c->sy, state->osa.jit[s][0],
-                                      state->osa.jit[s][1], &xs, &ys);
-            origins[n++] = plane_point(state, xs, ys, c->plane_a, c->plane_n, c->group->hit.t, NULL);
+            if (c->mask & (1u << s))
+                origins[n++] = plane_point_on_ray(c->rays->org[s], c->rays->dir[s], c->plane_a,
+                                                  c->plane_n, c->group->hit.t);
         }
     } else {
         origins[n++] = in->position;
@@ -198,8 +210,8 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
  * (`shade_input_calc_viewco`), the normal is the face's or the interpolated vertex normal,
  * both turned toward the viewer. `mask` and `sample` say which OSA samples it stands for. */
 static void shade_at(const lc_render_state *state, const hit_group *g, int sx, int sy,
-                     uint32_t mask, uint32_t sample, float xs, float ys, bool owned,
-                     lc_tile_counts *counts, float out_rgb[3])
+                     uint32_t mask, uint32_t sample, float xs, float ys, const pixel_rays *rays,
+                     int ray, bool owned, lc_tile_counts *counts, float out_rgb[3])
 {
     const lc_scene *scene = state->scene;
     const lc_render_mesh *rm = &state->meshes[g->hit.mesh];
@@ -212,8 +224,10 @@ static void shade_at(const lc_render_state *state, const hit_group *g, int sx, i
                        m->face_normals[3 * g->hit.face + 2]);
     if (lc_v3_dot(fn, fn) == 0.0f)
         fn = g->hit.ng;
-    lc_vec3 dir;
-    lc_vec3 p = plane_point(state, xs, ys, a, fn, g->hit.t, &dir);
+    /* (xs, ys) is on view ray `ray` of `rays` when ray ≥ 0. */
+    lc_vec3 dir = ray >= 0 ? rays->dir[ray] : lc_v3(0, 0, 0);
+    lc_vec3 p = ray >= 0 ? plane_point_on_ray(rays->org[ray], dir, a, fn, g->hit.t)
+                         : plane_point(state, xs, ys, a, fn, g->hit.t, &dir);
     lc_vec3 to_eye = lc_v3_neg(dir);
 
     /* Two-sided: the face normal, and the vertex normals with it, face the viewer. */
@@ -249,7 +263,7 @@ static void shade_at(const lc_render_state *state, const hit_group *g, int sx, i
     in.use_raytrace = scene->render.use_raytrace;
     in.material = rm->material;
     memcpy(in.world_ambient, scene->world.ambient_color, sizeof in.world_ambient);
-    shade_ctx ctx = {state, g, sx, sy, mask, sample, a, fn, owned, counts};
+    shade_ctx ctx = {state, g, sx, sy, mask, sample, a, fn, owned, counts, rays};
     lc_shade_result res;
     lc_shade_sample(&in, state->lamps, state->lamp_count, light_fraction, &ctx, &res);
     memcpy(out_rgb, res.combined, 3 * sizeof(float));
@@ -274,7 +288,8 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
     /* The pixel's samples go as one coherent packet over the union of their clip intervals;
      * a lane whose closest hit lies before its own clip start is traced again alone (one
      * past its own clip end is a miss: nothing nearer was hit). */
-    lc_vec3 org[LC_OSA_MAX], dir[LC_OSA_MAX];
+    pixel_rays rays;
+    lc_vec3 *org = rays.org, *dir = rays.dir;
     float tmin[LC_OSA_MAX], tmax[LC_OSA_MAX], t0 = INFINITY, t1 = 0.0f;
     for (int s = 0; s < osa->count; s++) {
         float xs, ys;
@@ -315,7 +330,8 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
                 if (!(groups[g].mask & (1u << s)))
                     continue;
                 lc_camera_sample_position(&state->camera, sx, sy, osa->jit[s][0], osa->jit[s][1], &xs, &ys);
-                shade_at(state, &groups[g], sx, sy, 1u << s, (uint32_t)s, xs, ys, owned, counts, rgba);
+                shade_at(state, &groups[g], sx, sy, 1u << s, (uint32_t)s, xs, ys, &rays, s, owned,
+                         counts, rgba);
                 lc_filter_mask_weights(&state->filter, 1u << s, w);
                 lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
             }
@@ -325,7 +341,8 @@ static void source_pixel_osa(const lc_render_state *state, int sx, int sy, float
             lc_camera_sample_position(&state->camera, sx, sy, dx, dy, &xs, &ys);
             /* the lowest covered sample names this shading sample */
             uint32_t first = (uint32_t)__builtin_ctz(groups[g].mask);
-            shade_at(state, &groups[g], sx, sy, groups[g].mask, first, xs, ys, owned, counts, rgba);
+            shade_at(state, &groups[g], sx, sy, groups[g].mask, first, xs, ys, &rays, -1, owned,
+                     counts, rgba);
             lc_filter_mask_weights(&state->filter, groups[g].mask, w);
             lc_filter_splat((const float(*)[3])w, rgba, 4, buf, bw, bh, bx, by);
         }
@@ -352,7 +369,7 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                 counts->camera_rays++;
                 if (trace(state, xs, ys, &g.hit)) {
                     g.mask = 1;
-                    shade_at(state, &g, x, y, 1u, 0u, xs, ys, true, counts, px);
+                    shade_at(state, &g, x, y, 1u, 0u, xs, ys, NULL, -1, true, counts, px);
                 } else {
                     sky_color(state, xs, ys, px);
                 }
