@@ -176,7 +176,7 @@ void lc_camera_ray_at(const lc_camera *cam, float xs, float ys, lc_camera_ray *r
     }
 }
 
-bool lc_camera_typeect(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys, float *depth)
+bool lc_camera_project(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys, float *depth)
 {
     lc_vec3 pc = lc_mat4_point(&cam->camera_from_world, p_world);
     float d = -pc.z;
@@ -195,10 +195,10 @@ bool lc_camera_typeect(const lc_camera *cam, lc_vec3 p_world, float *xs, float *
     return true;
 }
 
-bool lc_camera_typeect_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y, float *depth)
+bool lc_camera_project_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y, float *depth)
 {
     float xs, ys;
-    if (!lc_camera_typeect(cam, p_world, &xs, &ys, depth))
+    if (!lc_camera_project(cam, p_world, &xs, &ys, depth))
         return false;
     *x = xs;
     *y = (float)cam->height - ys;

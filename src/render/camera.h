@@ -93,12 +93,12 @@ void lc_camera_ray_at(const lc_camera *cam, float xs, float ys, lc_camera_ray *r
 /* Projects a world point to BI position (xs, ys); `depth` (may be NULL) receives its distance
  * in front of the camera along −Z. Returns false, leaving the outputs untouched, when a
  * perspective point is not in front of the eye (depth ≤ 0). Clipping is not applied. */
-bool lc_camera_typeect(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys,
+bool lc_camera_project(const lc_camera *cam, lc_vec3 p_world, float *xs, float *ys,
                        float *depth);
 
-/* As lc_camera_typeect, in image coordinates (y down): the point lies in output pixel
+/* As lc_camera_project, in image coordinates (y down): the point lies in output pixel
  * (floor(x), floor(y)) when that is inside [0, width) × [0, height). */
-bool lc_camera_typeect_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y,
+bool lc_camera_project_image(const lc_camera *cam, lc_vec3 p_world, float *x, float *y,
                              float *depth);
 
 #endif

@@ -18,7 +18,7 @@ static lc_camera make(const lc_camera_params *p)
 static void project(const lc_camera *cam, lc_vec3 p, float *xs, float *ys)
 {
     *xs = *ys = -1e9f;
-    CHECK(lc_camera_typeect(cam, p, xs, ys, NULL));
+    CHECK(lc_camera_project(cam, p, xs, ys, NULL));
 }
 
 static void test_default_perspective(void)
@@ -32,7 +32,7 @@ static void test_default_perspective(void)
     project(&cam, lc_v3(0, 0, -5), &xs, &ys);
     CHECK_NEAR(xs, 400.0, 1e-3);
     CHECK_NEAR(ys, 300.0, 1e-3);
-    CHECK(lc_camera_typeect_image(&cam, lc_v3(0, 0, -50), &x, &y, &depth));
+    CHECK(lc_camera_project_image(&cam, lc_v3(0, 0, -50), &x, &y, &depth));
     CHECK_NEAR(x, 400.0, 1e-3);
     CHECK_NEAR(y, 300.0, 1e-3);
     CHECK_NEAR(depth, 50.0, 1e-4);
@@ -45,11 +45,11 @@ static void test_default_perspective(void)
     CHECK_NEAR(xs, 0.0, 1e-3);
     CHECK_NEAR(ys, 600.0, 1e-3);
     /* The top edge is row 0 of the output image. */
-    CHECK(lc_camera_typeect_image(&cam, lc_v3(0, 2.0f * 12.0f / 35.0f, -2), &x, &y, NULL));
+    CHECK(lc_camera_project_image(&cam, lc_v3(0, 2.0f * 12.0f / 35.0f, -2), &x, &y, NULL));
     CHECK_NEAR(y, 0.0, 1e-3);
 
     /* Behind the eye: no projection. */
-    CHECK(!lc_camera_typeect(&cam, lc_v3(0, 0, 1), &xs, &ys, NULL));
+    CHECK(!lc_camera_project(&cam, lc_v3(0, 0, 1), &xs, &ys, NULL));
 
     /* pixsize = 32·0.1/35/800; the viewplane is ±400 pixels wide. */
     CHECK_NEAR(cam.pixsize, 32.0 * 0.1 / 35.0 / 800.0, 1e-9);
@@ -278,7 +278,7 @@ static void test_round_trip(void)
         float xs, ys, depth;
         lc_camera_ray_at(&cam, pix[i][0], pix[i][1], NULL, &rw);
         lc_vec3 q = lc_v3_add(rw.origin, lc_v3_scale(rw.dir, ts[i]));
-        CHECK(lc_camera_typeect(&cam, q, &xs, &ys, &depth));
+        CHECK(lc_camera_project(&cam, q, &xs, &ys, &depth));
         CHECK_NEAR(xs, pix[i][0], 2e-3);
         CHECK_NEAR(ys, pix[i][1], 2e-3);
         /* Depth along −Z is t·cos θ, and cos θ = clip_start / t_min. */
@@ -289,7 +289,7 @@ static void test_round_trip(void)
     const lc_vec3 pts[3] = {{0, 0, 0}, {1, 1, 1}, {-1, 0.5f, 0.25f}};
     for (int i = 0; i < 3; i++) {
         float xs, ys;
-        CHECK(lc_camera_typeect(&cam, pts[i], &xs, &ys, NULL));
+        CHECK(lc_camera_project(&cam, pts[i], &xs, &ys, NULL));
         lc_camera_ray_at(&cam, xs, ys, NULL, &rw);
         lc_vec3 v = lc_v3_sub(pts[i], rw.origin);
         float along = lc_v3_dot(v, rw.dir);
@@ -303,7 +303,7 @@ static void test_round_trip(void)
     float xs, ys, x, y;
     lc_camera_sample_position(&cam, 37, 451, 0.0f, 0.0f, &xs, &ys);
     lc_camera_ray_at(&cam, xs, ys, NULL, &rw);
-    CHECK(lc_camera_typeect_image(&cam, lc_v3_add(rw.origin, lc_v3_scale(rw.dir, 6.0f)), &x, &y, NULL));
+    CHECK(lc_camera_project_image(&cam, lc_v3_add(rw.origin, lc_v3_scale(rw.dir, 6.0f)), &x, &y, NULL));
     CHECK((int)floorf(x) == 37);
     CHECK((int)floorf(y) == 451);
     CHECK_NEAR(x, 37.5, 2e-3);
@@ -313,7 +313,7 @@ static void test_round_trip(void)
     p.type = LC_CAMERA_ORTHO;
     cam = make(&p);
     lc_camera_ray_at(&cam, 654.5f, 77.25f, NULL, &rw);
-    CHECK(lc_camera_typeect(&cam, lc_v3_add(rw.origin, lc_v3_scale(rw.dir, 12.0f)), &xs, &ys, NULL));
+    CHECK(lc_camera_project(&cam, lc_v3_add(rw.origin, lc_v3_scale(rw.dir, 12.0f)), &xs, &ys, NULL));
     CHECK_NEAR(xs, 654.5, 2e-3);
     CHECK_NEAR(ys, 77.25, 2e-3);
 }
@@ -329,7 +329,7 @@ static void test_scale_ignored(void)
     lc_camera b = make(&p);
     float xa, ya, xb, yb;
     lc_vec3 q = lc_v3(-2, 1, -4);
-    CHECK(lc_camera_typeect(&a, q, &xa, &ya, NULL) == lc_camera_typeect(&b, q, &xb, &yb, NULL));
+    CHECK(lc_camera_project(&a, q, &xa, &ya, NULL) == lc_camera_project(&b, q, &xb, &yb, NULL));
     CHECK_NEAR(xa, xb, 1e-3);
     CHECK_NEAR(ya, yb, 1e-3);
 }
