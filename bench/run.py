@@ -158,7 +158,16 @@ def main():
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="skip the 10 M scene and POV-Ray AA at 1 thread")
     ap.add_argument("--no-pov", action="store_true")
+    ap.add_argument("--table", metavar="RESULTS.jsonl", help="only print the table of an earlier run's results")
     args = ap.parse_args()
+    if args.table:
+        results = [json.loads(line) for line in open(args.table)]
+        errors = {(r["tool"], r["case"].rsplit("-", 1)[1]): r["mean_abs_error"] for r in results
+                  if r.get("reference", "").startswith("256 rays")}
+        absolute = {(r["tool"], r["case"].split("-")[1]): r["mean_abs_error"] for r in results
+                    if r.get("reference", "").startswith("converged")}
+        table(results, errors, absolute)
+        return
 
     lucerna = os.path.join(args.build, "lucerna")
     limit = os.path.join(args.build, "bench", "embree_limit")
@@ -377,6 +386,10 @@ def table(results, errors, absolute):
                 s = a["wall"] / b["wall"]
                 row("%s %s: Lucerna 1t / 2t wall" % (sh, osa), "%.2fx (%.3f s / %.3f s)" % (s, a["wall"], b["wall"]),
                     ">= 1.8", s >= 1.8)
+                if a.get("render_s") and b.get("render_s"):
+                    r = a["render_s"] / b["render_s"]
+                    row("%s %s: same, render phase (--stats)" % (sh, osa),
+                        "%.2fx (%.3f s / %.3f s)" % (r, a["render_s"], b["render_s"]), ">= 1.8", None)
     for name in BIG:
         for th in (1, 2):
             r = find(name, "lucerna", th)
