@@ -5,8 +5,9 @@ this same run.
 
     python3 bench/run.py --build build-bench [--reps 3] [--out /tmp/lucerna-bench] [--quick]
 
-Every case runs --reps times; its JSON line reports the median wall time (and the minimum),
-with the CPU time, peak memory and load average of that median run. Nothing is written into
+Every case runs --reps times (Lucerna's 1- and 2-thread runs of a case in turn, so a busy
+moment falls on both sides of their ratio); its JSON line reports the median wall time (and
+the minimum), with the CPU time, peak memory and load average of that median run. Nothing is written into
 the source tree: generated scenes, images and ray dumps go to --out.
 """
 import argparse
@@ -69,15 +70,29 @@ def run_measured(cmd):
     return wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss * 1024, p.returncode, so + se, load1
 
 
+def median_of(runs):
+    """The run with the median wall time (the lower one of an even count), and the fastest wall."""
+    walls = sorted(r[0] for r in runs)
+    med = statistics.median_low(walls)
+    return next(r for r in runs if r[0] == med), walls[0]
+
+
 def median_run(cmd, reps):
     """reps runs, the median by wall time; a case slower than 20 s runs once."""
     runs = [run_measured(cmd)]
     while len(runs) < reps and runs[0][0] < 20.0:
         runs.append(run_measured(cmd))
-    walls = sorted(r[0] for r in runs)
-    med = statistics.median_low(walls)
-    r = next(r for r in runs if r[0] == med)
-    return r, walls[0]
+    return median_of(runs)
+
+
+def median_runs_interleaved(cmds, reps):
+    """reps rounds of every command in turn (1 thread, 2 threads, 1, 2, ...), so that a busy
+    moment of this shared machine falls on both sides of a ratio; the median of each."""
+    runs = [[] for _ in cmds]
+    for _ in range(reps):
+        for i, cmd in enumerate(cmds):
+            runs[i].append(run_measured(cmd))
+    return [median_of(r) for r in runs]
 
 
 def emit(results, rec, log):
@@ -200,13 +215,14 @@ def main():
     images = {}
     for sh, shs in SHADOWS.items():
         for osa, osas in OSA.items():
-            for th in ((2,) if sh == "a16t0" else (1, 2)):
-                name = "spheres-%s-%s" % (sh, osa)
-                img = os.path.join(args.out, "lucerna-%s-%s.pfm" % (sh, osa))
-                cmd = [lucerna, "render", SPHERES, "-o", img, "--threads", str(th), "--stats", "-"] + sets_args(shs + osas)
-                (wall, cpu, rss, rc, text, load1), wmin = median_run(cmd, args.reps)
+            name = "spheres-%s-%s" % (sh, osa)
+            img = os.path.join(args.out, "lucerna-%s-%s.pfm" % (sh, osa))
+            images[(sh, osa)] = img
+            threads = (2,) if sh == "a16t0" else (1, 2)
+            cmds = [[lucerna, "render", SPHERES, "-o", img, "--threads", str(th), "--stats", "-"] + sets_args(shs + osas)
+                    for th in threads]
+            for th, ((wall, cpu, rss, rc, text, load1), wmin) in zip(threads, median_runs_interleaved(cmds, args.reps)):
                 st = json.loads(text.strip().splitlines()[0]) if rc == 0 else {}
-                images[(sh, osa)] = img
                 emit(results, {"case": name, "tool": "lucerna", "threads": th, "wall": round(wall, 4),
                                "wall_min": round(wmin, 4), "cpu": round(cpu, 4),
                                "render_s": st.get("seconds", {}).get("render"),
