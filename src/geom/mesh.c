@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/alloc.h"
 #include "core/diag.h"
 #include "geom/transform.h"
 
@@ -25,8 +26,8 @@ lc_status lc_mesh_alloc(lc_mesh *mesh, uint32_t vertex_count, uint32_t face_coun
 {
     memset(mesh, 0, sizeof *mesh);
     /* calloc(0) may return NULL; allocate at least one element so NULL means failure. */
-    mesh->positions = calloc((size_t)vertex_count * 3 + 1, sizeof(float));
-    mesh->faces = calloc((size_t)face_count * 4 + 1, sizeof(uint32_t));
+    mesh->positions = lc_alloc_big_zeroed((size_t)vertex_count * 3 + 1, sizeof(float));
+    mesh->faces = lc_alloc_big_zeroed((size_t)face_count * 4 + 1, sizeof(uint32_t));
     if (!mesh->positions || !mesh->faces) {
         lc_mesh_free(mesh);
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL,
@@ -261,7 +262,7 @@ lc_status lc_mesh_finalize(lc_mesh *m, const lc_mat4 *world_from_object, bool sm
     free(m->face_normals);
     free(m->normals);
     m->normals = NULL;
-    m->face_normals = malloc(((size_t)m->face_count * 3 + 1) * sizeof(float));
+    m->face_normals = lc_alloc_big(((size_t)m->face_count * 3 + 1) * sizeof(float));
     if (!m->face_normals)
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
     for (uint32_t f = 0; f < m->face_count; f++) {
@@ -273,8 +274,8 @@ lc_status lc_mesh_finalize(lc_mesh *m, const lc_mat4 *world_from_object, bool sm
     m->smooth_threshold = 0.0f;
     if (!smooth)
         return LC_OK;
-    double *acc = calloc((size_t)m->vertex_count * 6 + 1, sizeof(double));
-    m->normals = malloc(((size_t)m->vertex_count * 3 + 1) * sizeof(float));
+    double *acc = lc_alloc_big_zeroed((size_t)m->vertex_count * 6 + 1, sizeof(double));
+    m->normals = lc_alloc_big(((size_t)m->vertex_count * 3 + 1) * sizeof(float));
     if (!acc || !m->normals) {
         free(acc);
         free(m->normals);

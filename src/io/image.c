@@ -2,6 +2,7 @@
 
 #include "io/image.h"
 
+#include "core/alloc.h"
 #include "core/diag.h"
 #include "core/rng.h"
 
@@ -22,7 +23,7 @@ lc_status lc_image_create(int width, int height, lc_image **out, lc_diag *diag)
                            "image size %d x %d is out of range (1..%d each, at most %zu pixels)",
                            width, height, (int)LC_IMAGE_SIZE_MAX, LC_IMAGE_PIXELS_MAX);
     lc_image *image = malloc(sizeof *image);
-    float *rgba = calloc((size_t)width * (size_t)height * 4, sizeof *rgba);
+    float *rgba = lc_alloc_big_zeroed((size_t)width * (size_t)height * 4, sizeof *rgba);
     if (!image || !rgba) {
         free(image);
         free(rgba);
