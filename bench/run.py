@@ -240,7 +240,7 @@ def main():
                        "batches": rec["recorded_batches"]}, log)
         for mode in (16, 1):
             for th in (1, 2):
-                best = None
+                best, paired = None, []
                 for _ in range(args.reps):
                     load1 = os.getloadavg()[0]
                     r = subprocess.run([limit, "trace", SPHERES, rays, "--threads", str(th), "--mode", str(mode),
@@ -251,7 +251,20 @@ def main():
                     j["returncode"] = r.returncode
                     if best is None or j["wall"] < best["wall"]:
                         best = j
+                    if mode == 16:
+                        # The render of the same rays right after each limit run: the
+                        # throughput ratio pairs runs of the same minutes (this machine's
+                        # speed drifts by tens of percent between the phases of a run).
+                        paired.append(run_measured([lucerna, "render", SPHERES, "-o",
+                                                    os.path.join(args.out, "paired.pfm"), "--threads", str(th),
+                                                    "--stats", "-"] + sets_args(shs)))
                 emit(results, best, log)
+                if paired:
+                    (wall, cpu, rss, rc, text, load1), wmin = median_of(paired)
+                    st = json.loads(text.strip().splitlines()[0]) if rc == 0 else {}
+                    emit(results, {"case": "spheres-c16-%s" % osa, "tool": "lucerna-paired", "threads": th,
+                                   "wall": round(wall, 4), "wall_min": round(wmin, 4), "cpu": round(cpu, 4),
+                                   "render_s": st.get("seconds", {}).get("render"), "load1": load1}, log)
         os.unlink(rays)
 
     # POV-Ray on the same triangles.
@@ -368,13 +381,16 @@ def table(results, errors, absolute):
     for osa in OSA:
         traced = find("spheres-c16-%s" % osa, "record")
         for th in (1, 2):
-            luc = find("spheres-c16-%s" % osa, "lucerna", th)
+            luc = find("spheres-c16-%s" % osa, "lucerna-paired", th)
+            how = "paired runs"
+            if not luc:  # results of a run before the pairing
+                luc, how = find("spheres-c16-%s" % osa, "lucerna", th), "the case's runs"
             lim = find("spheres-c16-%s" % osa, "embree_limit", th, "rtcOccluded16")
             lim1 = find("spheres-c16-%s" % osa, "embree_limit", th, "rtcOccluded1")
             if luc and lim and traced:
                 whole = traced["traced_rays"] / luc["wall"]
                 phase = traced["traced_rays"] / luc["render_s"]
-                row("c16 %s %dt: render rays/s / rtcOccluded16 rays/s" % (osa, th),
+                row("c16 %s %dt: render rays/s / rtcOccluded16 rays/s (%s)" % (osa, th, how),
                     "%.2f whole run, %.2f render phase (%.1fM/s, %.1fM/s vs %.1fM/s; rtcOccluded1 %.1fM/s)"
                     % (whole / lim["rays_per_s"], phase / lim["rays_per_s"], whole / 1e6, phase / 1e6,
                        lim["rays_per_s"] / 1e6, lim1["rays_per_s"] / 1e6 if lim1 else float("nan")),
