@@ -385,12 +385,11 @@ static void init_occlusion(occlusion_context *c, const lc_accel *a, const lc_acc
 }
 
 /* Embree accepts t ≤ tfar; the largest float below tfar makes the far end open. */
-static float open_tfar(float tfar)
+static inline float open_tfar(float tfar)
 {
-    /* nextafterf(tfar, 0) for a positive finite tfar: the float one ulp below, i.e. its bit
-     * pattern minus one (no libm call on the hot path). */
-    if (!(tfar > 0.0f) || !isfinite(tfar))
-        return nextafterf(tfar, 0.0f);
+    /* nextafterf(tfar, 0) for tfar > 0: the float one ulp below, i.e. its bit pattern minus
+     * one (FLT_MAX for +inf), with no libm call and no branch on the hot path. Callers
+     * refuse tfar ≤ 0 and NaN before. */
     uint32_t bits;
     memcpy(&bits, &tfar, sizeof bits);
     bits--;
@@ -444,12 +443,9 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_ray
     memcpy(r.dir_x, rays->dir_x, sizeof r.dir_x);
     memcpy(r.dir_y, rays->dir_y, sizeof r.dir_y);
     memcpy(r.dir_z, rays->dir_z, sizeof r.dir_z);
-    const float M = LC_ACCEL_COORD_MAX;
     for (int i = 0; i < 16; i++) {
-        float dx = rays->dir_x[i], dy = rays->dir_y[i], dz = rays->dir_z[i];
-        int ok = (i < (int)count) & (fabsf(rays->org_x[i]) <= M) & (fabsf(rays->org_y[i]) <= M) &
-                 (fabsf(rays->org_z[i]) <= M) & (fabsf(dx) <= M) & (fabsf(dy) <= M) &
-                 (fabsf(dz) <= M) & ((dx != 0.0f) | (dy != 0.0f) | (dz != 0.0f)) &
+        int ok = (i < (int)count) & ray_ok(lc_ray_batch_origin(rays, (uint32_t)i),
+                                           lc_ray_batch_dir(rays, (uint32_t)i)) &
                  (rays->tfar[i] > 0.0f);
         valid[i] = -ok;
     }
@@ -461,11 +457,7 @@ uint32_t lc_accel_occluded16(const lc_accel *accel, uint32_t count, const lc_ray
         r.dir_x[i] = ok ? r.dir_x[i] : 0.0f;
         r.dir_y[i] = ok ? r.dir_y[i] : 0.0f;
         r.dir_z[i] = ok ? r.dir_z[i] : 1.0f;
-        /* The open far end (open_tfar): a positive tfar's bits minus one, the float just
-         * below it (FLT_MAX for +inf). */
-        union { float f; int32_t i; } below = {rays->tfar[i]};
-        below.i -= 1;
-        r.tfar[i] = ok ? below.f : 0.0f;
+        r.tfar[i] = ok ? open_tfar(rays->tfar[i]) : 0.0f;
         r.tnear[i] = 0.0f;
         r.time[i] = 0.0f;
         r.mask[i] = 0xFFFFFFFFu;
