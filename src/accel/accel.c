@@ -387,14 +387,13 @@ static void init_occlusion(occlusion_context *c, const lc_accel *a, const lc_acc
 /* Embree accepts t ≤ tfar; the largest float below tfar makes the far end open. */
 static inline float open_tfar(float tfar)
 {
-    /* nextafterf(tfar, 0) for tfar > 0: the float one ulp below, i.e. its bit pattern minus
-     * one (FLT_MAX for +inf), with no libm call and no branch on the hot path. Callers
-     * refuse tfar ≤ 0 and NaN before. */
-    uint32_t bits;
-    memcpy(&bits, &tfar, sizeof bits);
-    bits--;
-    memcpy(&tfar, &bits, sizeof bits);
-    return tfar;
+    /* The far end is open: a surface exactly at tfar (the lamp itself, or a face through
+     * it) must not occlude. Embree's computed hit distance carries its own rounding, and
+     * that differs by kernel: an exact t = 1 comes back as 1 on the AVX-512 kernels but as
+     * 0.99999994 (one ulp below) on AVX2. So the ray ends a relative 2^-20 short of tfar,
+     * far above any kernel's error and far below any distance a scene can resolve.
+     * Callers refuse tfar <= 0 and NaN before; +inf stays +inf. */
+    return tfar * 0x1.ffffep-1f;
 }
 
 bool lc_accel_occluded(const lc_accel *accel, lc_vec3 origin, lc_vec3 dir, float tfar,
