@@ -1,0 +1,3 @@
+import common
+common.frame(aa=False)
+common.floor_sphere_box()

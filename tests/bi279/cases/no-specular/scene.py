@@ -1,0 +1,5 @@
+import common
+common.frame(aa=False)
+floor, sphere, box = common.floor_sphere_box()
+l = common.lamp()
+l.use_specular = False

@@ -1,0 +1,33 @@
+#!/bin/sh
+# Regenerates every reference render of tests/bi279 with the real Blender 2.79 (BI):
+# for each case folder cases/NAME it runs NAME/scene.py (through export.py) in Blender on the case's base .blend
+# (startup-2.67.blend, or the file named in NAME/base.txt, relative to tests/bi279), then
+# export.py, which writes NAME/scene.yaml, and renders NAME/bi279.exr (32-bit float RGBA).
+#
+#   tests/bi279/regen.sh [NAME...]        # all cases, or only the named ones
+#
+# BI279 is the folder of the oracle (default: ../shared/tools/bi279 beside the checkout).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+bi=${BI279:-$root/../shared/tools/bi279}
+[ -x "$bi/render.sh" ] || { echo "regen.sh: no oracle at $bi (set BI279)" >&2; exit 2; }
+if [ $# -eq 0 ]; then
+    set -- $(cd "$here/cases" && ls -d */ | tr -d /)
+fi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for name in "$@"; do
+    dir=$here/cases/$name
+    [ -f "$dir/scene.py" ] || { echo "regen.sh: $dir/scene.py missing" >&2; exit 2; }
+    base=$here/startup-2.67.blend
+    [ -f "$dir/base.txt" ] && base=$here/$(cat "$dir/base.txt")
+    rm -f "$dir/scene.yaml"
+    BI279_CASE_DIR=$dir BI279_THREADS=1 \
+        "$bi/render.sh" "$base" "$tmp/$name" --exr --bi-opt exr_codec=ZIP --py "$here/export.py" \
+        > "$tmp/$name.log" 2>&1 || { cat "$tmp/$name.log" >&2; echo "regen.sh: $name failed" >&2; exit 1; }
+    grep -q "^Read blend: " "$tmp/$name.log" && [ -f "$dir/scene.yaml" ] &&
+        [ -f "$tmp/${name}0001.exr" ] || { cat "$tmp/$name.log" >&2; echo "regen.sh: $name failed" >&2; exit 1; }
+    mv "$tmp/${name}0001.exr" "$dir/bi279.exr"
+    echo "$name: $(grep -o 'Sce:.*' "$tmp/$name.log" | tail -1)"
+done
