@@ -88,6 +88,16 @@ static void sky_color(const lc_render_state *state, float xs, float ys, float ou
         out[c] = (1.0f - b) * w->horizon_color[c] + b * w->zenith_color[c];
 }
 
+/* The sky of image pixel (x, y): BI's `sky_tile` calls `shadeSkyPixel` at the pixel's integer
+ * BI coordinates, its lower-left corner, not its centre (measured against BI 2.79: with the
+ * centre the Blend sky is half a pixel off in y). */
+static void sky_pixel(const lc_render_state *state, int x, int y, float out[3])
+{
+    float xs, ys;
+    lc_camera_sample_position(&state->camera, x, y, -0.5f, -0.5f, &xs, &ys);
+    sky_color(state, xs, ys, out);
+}
+
 /* Where the view ray (org, dir) meets the plane through `a` with normal `fn`
  * (`shade_input_calc_viewco`); `fallback_t` for a ray parallel to the plane. */
 static lc_vec3 plane_point_on_ray(lc_vec3 org, lc_vec3 dir, lc_vec3 a, lc_vec3 fn, float fallback_t)
@@ -371,7 +381,7 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                     g.mask = 1;
                     shade_at(state, &g, x, y, 1u, 0u, xs, ys, NULL, -1, true, counts, px);
                 } else {
-                    sky_color(state, xs, ys, px);
+                    sky_pixel(state, x, y, px);
                 }
                 px[3] = 1.0f;
             }
@@ -397,13 +407,17 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
             float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
             memcpy(px, src, 4 * sizeof(float));
             if (px[3] < 1.0f) {
-                lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
-                sky_color(state, xs, ys, sky);
+                sky_pixel(state, x, y, sky);
                 float under = 1.0f - px[3];
                 for (int c = 0; c < 3; c++)
                     px[c] += under * sky[c];
                 px[3] = 1.0f;
             }
+            /* BI's `clamp_alpha_rgb_range`, after the sky: the filter's negative lobes
+             * (Mitchell, Catmull-Rom, …) may leave RGB below 0 and alpha outside 0…1. */
+            for (int c = 0; c < 3; c++)
+                px[c] = fmaxf(px[c], 0.0f);
+            px[3] = fminf(fmaxf(px[3], 0.0f), 1.0f);
         }
     return true;
 }
