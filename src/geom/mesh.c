@@ -228,19 +228,86 @@ float lc_mesh_phong_threshold(const lc_mesh *m)
     return (float)cos(0.5 * LC_GEOM_PI - saacos(thresh));
 }
 
+/* face_normals from the current positions (allocated here). */
+static lc_status fill_face_normals(lc_mesh *m, lc_diag *diag)
+{
+    free(m->face_normals);
+    m->face_normals = lc_alloc_big(((size_t)m->face_count * 3 + 1) * sizeof(float));
+    if (!m->face_normals)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    for (uint32_t f = 0; f < m->face_count; f++) {
+        dvec3 n = face_normal(m, f);
+        float *fn = m->face_normals + 3 * (size_t)f;
+        fn[0] = (float)n.x, fn[1] = (float)n.y, fn[2] = (float)n.z;
+    }
+    return LC_OK;
+}
+
+/* Unit angle-weighted vertex normals of the current positions and face_normals into `out`
+ * (3 floats per vertex). */
+static lc_status fill_vertex_normals(const lc_mesh *m, float *out, lc_diag *diag)
+{
+    double *acc = lc_alloc_big_zeroed((size_t)m->vertex_count * 6 + 1, sizeof(double));
+    if (!acc)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    double *plain = acc + (size_t)m->vertex_count * 3;
+    vertex_normals(m, acc, plain);
+    for (uint32_t i = 0; i < m->vertex_count; i++) {
+        dvec3 a = {acc[3 * (size_t)i], acc[3 * (size_t)i + 1], acc[3 * (size_t)i + 2]};
+        dvec3 n = dv_normalize(a);
+        if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0) {
+            dvec3 b = {plain[3 * (size_t)i], plain[3 * (size_t)i + 1], plain[3 * (size_t)i + 2]};
+            n = dv_normalize(b);
+            if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
+                n.z = 1.0;
+        }
+        float *vn = out + 3 * (size_t)i;
+        vn[0] = (float)n.x, vn[1] = (float)n.y, vn[2] = (float)n.z;
+    }
+    free(acc);
+    return LC_OK;
+}
+
 lc_status lc_mesh_finalize(lc_mesh *m, const lc_mat4 *world_from_object, bool smooth,
                            lc_diag *diag)
+{
+    return lc_mesh_finalize_normals(m, world_from_object, smooth, LC_MESH_NORMALS_RENDER_SPACE,
+                                    diag);
+}
+
+lc_status lc_mesh_finalize_normals(lc_mesh *m, const lc_mat4 *world_from_object, bool smooth,
+                                   lc_mesh_normals mode, lc_diag *diag)
 {
     double det = lc_transform_det3(world_from_object);
     if (det == 0.0 || !isfinite(det))
         return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
                            "object transform is singular (a scale component is 0)");
+    free(m->normals);
+    m->normals = NULL;
+    float *stored = NULL; /* object-space vertex normals, as Blender stores them */
+    if (smooth && mode == LC_MESH_NORMALS_STORED) {
+        stored = lc_alloc_big(((size_t)m->vertex_count * 3 + 1) * sizeof(float));
+        lc_status st = stored ? fill_face_normals(m, diag)
+                              : lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        if (st == LC_OK)
+            st = fill_vertex_normals(m, stored, diag);
+        if (st != LC_OK) {
+            free(stored);
+            return st;
+        }
+        /* MVert.no is a short vector: normal_float_to_short_v3 truncates n·32767, and
+         * normal_short_to_float_v3 reads it back as s / 32767. */
+        for (size_t i = 0; i < (size_t)m->vertex_count * 3; i++)
+            stored[i] = (float)(short)(stored[i] * 32767.0f) * (1.0f / 32767.0f);
+    }
     for (uint32_t i = 0; i < m->vertex_count; i++) {
         float *p = m->positions + 3 * (size_t)i;
         lc_vec3 w = lc_mat4_point(world_from_object, lc_v3(p[0], p[1], p[2]));
-        if (!isfinite(w.x) || !isfinite(w.y) || !isfinite(w.z))
+        if (!isfinite(w.x) || !isfinite(w.y) || !isfinite(w.z)) {
+            free(stored);
             return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
                                "vertex %u is not finite in world space", (unsigned)i);
+        }
         p[0] = w.x, p[1] = w.y, p[2] = w.z;
     }
     if (det < 0.0) {
@@ -259,44 +326,42 @@ lc_status lc_mesh_finalize(lc_mesh *m, const lc_mat4 *world_from_object, bool sm
             }
         }
     }
-    free(m->face_normals);
-    free(m->normals);
-    m->normals = NULL;
-    m->face_normals = lc_alloc_big(((size_t)m->face_count * 3 + 1) * sizeof(float));
-    if (!m->face_normals)
-        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    for (uint32_t f = 0; f < m->face_count; f++) {
-        dvec3 n = face_normal(m, f);
-        float *fn = m->face_normals + 3 * (size_t)f;
-        fn[0] = (float)n.x, fn[1] = (float)n.y, fn[2] = (float)n.z;
-    }
+    lc_status st = fill_face_normals(m, diag);
     m->smooth = smooth;
     m->smooth_threshold = 0.0f;
-    if (!smooth)
-        return LC_OK;
-    double *acc = lc_alloc_big_zeroed((size_t)m->vertex_count * 6 + 1, sizeof(double));
-    m->normals = lc_alloc_big(((size_t)m->vertex_count * 3 + 1) * sizeof(float));
-    if (!acc || !m->normals) {
-        free(acc);
-        free(m->normals);
-        m->normals = NULL;
-        return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    if (st != LC_OK || !smooth) {
+        free(stored);
+        return st;
     }
-    double *plain = acc + (size_t)m->vertex_count * 3;
-    vertex_normals(m, acc, plain);
-    for (uint32_t i = 0; i < m->vertex_count; i++) {
-        dvec3 a = {acc[3 * (size_t)i], acc[3 * (size_t)i + 1], acc[3 * (size_t)i + 2]};
-        dvec3 n = dv_normalize(a);
-        if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0) {
-            dvec3 b = {plain[3 * (size_t)i], plain[3 * (size_t)i + 1], plain[3 * (size_t)i + 2]};
-            n = dv_normalize(b);
-            if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
-                n.z = 1.0;
+    if (stored) {
+        /* BI's init_render_mesh: the stored normal times the normal matrix (the inverse
+         * transpose), normalised in float; outward stays outward under a mirror too. */
+        lc_mat4 nm;
+        if (!lc_transform_normal_matrix(world_from_object, &nm)) {
+            free(stored);
+            return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, NULL,
+                               "object transform is singular (a scale component is 0)");
         }
-        float *vn = m->normals + 3 * (size_t)i;
-        vn[0] = (float)n.x, vn[1] = (float)n.y, vn[2] = (float)n.z;
+        for (uint32_t i = 0; i < m->vertex_count; i++) {
+            float *vn = stored + 3 * (size_t)i;
+            lc_vec3 n = lc_mat4_dir(&nm, lc_v3(vn[0], vn[1], vn[2]));
+            float len = sqrtf(n.x * n.x + n.y * n.y + n.z * n.z);
+            if (len > 0.0f && isfinite(len))
+                n = lc_v3(n.x / len, n.y / len, n.z / len);
+            vn[0] = n.x, vn[1] = n.y, vn[2] = n.z;
+        }
+        m->normals = stored;
+    } else {
+        m->normals = lc_alloc_big(((size_t)m->vertex_count * 3 + 1) * sizeof(float));
+        if (!m->normals)
+            return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        st = fill_vertex_normals(m, m->normals, diag);
+        if (st != LC_OK) {
+            free(m->normals);
+            m->normals = NULL;
+            return st;
+        }
     }
-    free(acc);
     m->smooth_threshold = lc_mesh_phong_threshold(m);
     return LC_OK;
 }

@@ -74,6 +74,22 @@ lc_status lc_mesh_from_polygons(const lc_polygons *in, lc_mesh *out, uint32_t *b
 lc_status lc_mesh_finalize(lc_mesh *mesh, const lc_mat4 *world_from_object, bool smooth,
                            lc_diag *diag);
 
+/* Where smooth vertex normals come from. */
+typedef enum lc_mesh_normals {
+    /* Angle-weighted in render (world) space after the transform: BI 2.49's
+     * calc_vertexnormals; what lc_mesh_finalize does. */
+    LC_MESH_NORMALS_RENDER_SPACE,
+    /* Blender 2.5+: the mesh's stored normals (angle-weighted in object space, kept as short
+     * vectors: n·32767 truncated), which BI 2.79 multiplies by the normal matrix (inverse
+     * transpose) and normalises. Differs from RENDER_SPACE under non-uniform scale. */
+    LC_MESH_NORMALS_STORED,
+} lc_mesh_normals;
+
+/* As lc_mesh_finalize, with the vertex normals of `mode` (face normals are always computed
+ * on the world positions, as BI does). */
+lc_status lc_mesh_finalize_normals(lc_mesh *mesh, const lc_mat4 *world_from_object, bool smooth,
+                                   lc_mesh_normals mode, lc_diag *diag);
+
 /* BI `set_phong_threshold` over the mesh's faces (all smooth): average |dot(face_n,
  * vertex_n)| over the corners where it exceeds 0.9, then sqrt(1 − avg²); 0 if none.
  * Needs face_normals and normals. */

@@ -103,7 +103,10 @@ static lc_status build_mesh(const lc_scene *scene, int index, lc_render_mesh *rm
         st = lc_render_object_matrix(obj->location, obj->rotation_euler, obj->scale,
                                      obj->has_look_at, obj->look_at, &m, diag);
     if (st == LC_OK)
-        st = lc_mesh_finalize(&rm->mesh, &m, obj->use_smooth, diag);
+        st = lc_mesh_finalize_normals(&rm->mesh, &m, obj->use_smooth,
+                                      scene->compat == LC_COMPAT_279 ? LC_MESH_NORMALS_STORED
+                                                                     : LC_MESH_NORMALS_RENDER_SPACE,
+                                      diag);
     if (st == LC_OK)
         st = check_coordinate_range(&rm->mesh, diag);
     if (st != LC_OK) {
