@@ -119,10 +119,13 @@ static lc_status build_uv_sphere(int segs, int rings, double R, lc_mesh *m, lc_d
     uint32_t f = 0;
     for (uint32_t s = 0; s < S; s++) {
         uint32_t n = (s + 1) % S;
-        set_face(m, f++, top, UVV(n, 1), UVV(s, 1), UVV(s, 1));
+        /* Blender's corners and first corners (2.79 primitive_uv_sphere_add, read with bpy):
+         * the quads run (s, r+1), (s, r), (s+1, r), (s+1, r+1), so BI splits them along
+         * (s, r+1)–(s+1, r); the pole triangles are (s, top, s+1) and (bottom, s, s+1). */
+        set_face(m, f++, UVV(s, 1), top, UVV(n, 1), UVV(n, 1));
         for (uint32_t r = 1; r + 1 < T; r++)
-            set_face(m, f++, UVV(s, r), UVV(n, r), UVV(n, r + 1), UVV(s, r + 1));
-        set_face(m, f++, UVV(s, T - 1), UVV(n, T - 1), bottom, bottom);
+            set_face(m, f++, UVV(s, r + 1), UVV(s, r), UVV(n, r), UVV(n, r + 1));
+        set_face(m, f++, bottom, UVV(s, T - 1), UVV(n, T - 1), UVV(n, T - 1));
     }
 #undef UVV
     return LC_OK;
@@ -132,35 +135,32 @@ static lc_status build_uv_sphere(int segs, int rings, double R, lc_mesh *m, lc_d
  * lower ring (1..5) at azimuths −36° − 72°k, upper ring (6..10) at −72° − 72°k. */
 static void icosahedron_vertex(uint32_t i, double R, double out[3])
 {
-    double zr = R / sqrt(5.0), rr = 2.0 * R / sqrt(5.0), deg = LC_GEOM_PI / 180.0;
-    if (i == 0 || i == 11) {
-        out[0] = out[1] = 0.0;
-        out[2] = i == 0 ? -R : R;
-        return;
-    }
-    double az = i <= 5 ? (-36.0 - 72.0 * (i - 1)) * deg : (-72.0 - 72.0 * (i - 6)) * deg;
-    out[0] = rr * cos(az);
-    out[1] = rr * sin(az);
-    out[2] = i <= 5 ? -zr : zr;
+    /* Blender's `icovert` table (in units of 1/200 of the radius, given to three decimals,
+     * so the ring vertices lie up to 1e-5 off the exact icosahedron); the operator scales it
+     * by size / 200 in float. Read off 2.79's primitive_ico_sphere_add(subdivisions=1). */
+    static const float icovert[12][3] = {
+        {0.0f, 0.0f, -200.0f},          {144.72f, -105.144f, -89.443f},
+        {-55.277f, -170.128f, -89.443f}, {-178.885f, 0.0f, -89.443f},
+        {-55.277f, 170.128f, -89.443f},  {144.72f, 105.144f, -89.443f},
+        {55.277f, -170.128f, 89.443f},   {-144.72f, -105.144f, 89.443f},
+        {-144.72f, 105.144f, 89.443f},   {55.277f, 170.128f, 89.443f},
+        {178.885f, 0.0f, 89.443f},       {0.0f, 0.0f, 200.0f}};
+    float k = (float)R / 200.0f;
+    for (int c = 0; c < 3; c++)
+        out[c] = (double)(icovert[i][c] * k);
 }
 
-/* The 20 faces, outward: bottom fan, middle band, top fan. */
+/* The 20 faces, outward, in Blender's `icoface` order and corners (read off 2.79's
+ * primitive_ico_sphere_add(subdivisions=1) with bpy). */
 static void icosahedron_faces(uint32_t tri[20][3])
 {
-    uint32_t f = 0;
-    for (uint32_t k = 0; k < 5; k++) {
-        uint32_t l0 = 1 + k, l1 = 1 + (k + 1) % 5;
-        tri[f][0] = 0, tri[f][1] = l0, tri[f][2] = l1, f++;
-    }
-    for (uint32_t k = 0; k < 5; k++) {
-        uint32_t l0 = 1 + k, l1 = 1 + (k + 1) % 5, u0 = 6 + k, um = 6 + (k + 4) % 5;
-        tri[f][0] = l1, tri[f][1] = l0, tri[f][2] = u0, f++;
-        tri[f][0] = l0, tri[f][1] = um, tri[f][2] = u0, f++;
-    }
-    for (uint32_t k = 0; k < 5; k++) {
-        uint32_t u0 = 6 + k, um = 6 + (k + 4) % 5;
-        tri[f][0] = u0, tri[f][1] = um, tri[f][2] = 11, f++;
-    }
+    static const uint8_t icoface[20][3] = {
+        {0, 1, 2},  {1, 0, 5},  {0, 2, 3},  {0, 3, 4},  {0, 4, 5},  {1, 5, 10}, {2, 1, 6},
+        {3, 2, 7},  {4, 3, 8},  {5, 4, 9},  {1, 10, 6}, {2, 6, 7},  {3, 7, 8},  {4, 8, 9},
+        {5, 9, 10}, {6, 10, 11}, {7, 6, 11}, {8, 7, 11}, {9, 8, 11}, {10, 9, 11}};
+    for (int f = 0; f < 20; f++)
+        for (int k = 0; k < 3; k++)
+            tri[f][k] = icoface[f][k];
 }
 
 static void set_on_sphere(lc_mesh *m, uint32_t i, const double p[3], double R)

@@ -4,7 +4,7 @@
 # (startup-2.67.blend, or the file named in NAME/base.txt, relative to tests/bi279), then
 # export.py, which writes NAME/scene.yaml, and renders NAME/bi279.exr (32-bit float RGBA).
 #
-#   tests/bi279/regen.sh [NAME...]        # all cases, or only the named ones
+#   tests/bi279/regen.sh [NAME...]        # all cases (and primitives/*.txt), or the named cases
 #
 # BI279 is the folder of the oracle (default: ../shared/tools/bi279 beside the checkout).
 set -eu
@@ -12,11 +12,16 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bi=${BI279:-$root/../shared/tools/bi279}
 [ -x "$bi/render.sh" ] || { echo "regen.sh: no oracle at $bi (set BI279)" >&2; exit 2; }
-if [ $# -eq 0 ]; then
-    set -- $(cd "$here/cases" && ls -d */ | tr -d /)
-fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+if [ $# -eq 0 ]; then
+    set -- $(cd "$here/cases" && ls -d */ | tr -d /)
+    # primitives/NAME.txt: the meshes of Blender's primitive operators (primitives.py)
+    BI279_THREADS=1 "$bi/render.sh" "$here/startup-2.67.blend" "$tmp/prim" --bi-opt resx=4 \
+        --bi-opt resy=4 --py "$here/primitives.py" > "$tmp/prim.log" 2>&1 &&
+        [ -f "$here/primitives/uv-sphere.txt" ] || { cat "$tmp/prim.log" >&2; exit 1; }
+    echo "primitives: $(ls "$here/primitives" | wc -l) meshes"
+fi
 for name in "$@"; do
     dir=$here/cases/$name
     [ -f "$dir/scene.py" ] || { echo "regen.sh: $dir/scene.py missing" >&2; exit 2; }

@@ -136,12 +136,18 @@ static void test_ico_sphere(void)
         CHECK(m.vertex_count == verts[s - 1]);
         CHECK(m.face_count == faces[s - 1]);
         CHECK(count_triangles(&m) == (int)faces[s - 1]);
-        double worst = 0;
+        /* The 12 icosahedron vertices are Blender's `icovert` table (three decimals in units
+         * of size/200: Blender 2.79's operator puts them there, the bi279 primitive data
+         * shows it), up to 1.2e-5 off the sphere; the subdivision's are projected onto it. */
+        double worst = 0, worst_base = 0;
         for (uint32_t i = 0; i < m.vertex_count; i++) {
             const float *q = pos(&m, i);
-            worst = fmax(worst, fabs(sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) - 1.5));
+            double d = fabs(sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) - 1.5);
+            if (i < 12) worst_base = fmax(worst_base, d);
+            else worst = fmax(worst, d);
         }
         CHECK(worst < 2e-6);
+        CHECK(worst_base < 1.5 * 1.2e-5);
         check_outward(&m);
         check_closed(&m);
         if (s == 3) {
