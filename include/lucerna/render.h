@@ -24,6 +24,17 @@ typedef struct lc_image lc_image;
  * serialised (never two at once) but may come from any render thread. */
 typedef void (*lc_render_progress_fn)(void *ctx, int tiles_done, int tiles_total);
 
+/* Exact shadow-shaft culling (docs/performance.md § Shadow culling): soft-shadow calls whose
+ * rays provably all reach the lamp are answered without rays, and shadows that cannot change
+ * the pixel are not computed; the image is the same bit for bit. */
+typedef enum lc_shadow_culling {
+    LC_SHADOW_CULLING_SCENE = 0,     /* the scene's render.shadow_culling (default ON) */
+    LC_SHADOW_CULLING_ON = 1,
+    LC_SHADOW_CULLING_OFF = 2,       /* trace every shadow ray, as without culling */
+    LC_SHADOW_CULLING_VERIFY = 3     /* prove, trace anyway, and fail the render
+                                        (LC_ERROR_INTERNAL) where a proof disagrees */
+} lc_shadow_culling;
+
 typedef struct lc_render_options {
     int threads;                     /* > 0: that many; 0: render.threads, or all cores */
     bool use_region;                 /* render only region = [x0, x1) × [y0, y1) */
@@ -34,6 +45,7 @@ typedef struct lc_render_options {
                                             pixel per thread */
     bool keep_partial;               /* when cancelled: still return the image, its finished
                                         tiles rendered and the others transparent black */
+    lc_shadow_culling shadow_culling; /* LC_SHADOW_CULLING_SCENE by default */
 } lc_render_options;
 
 /* Work counts (scene-format.md §8 --stats). Rays of the one-pixel apron that tiles share
@@ -50,6 +62,14 @@ typedef struct lc_render_stats {
     double seconds_build;            /* meshes, import and the ray accelerator */
     double seconds_render;
     uint64_t triangles;              /* BI triangles (a quad counts 2) */
+    /* Shadow estimator calls (one lamp at one shading sample): traced, answered lit or
+     * occluded by a shaft proof without rays (with VERIFY: proved, and traced as well),
+     * and not computed because the shadow could not change the pixel. */
+    uint64_t shadow_calls;
+    uint64_t shadow_calls_culled_lit, shadow_calls_culled_occluded;
+    uint64_t shadow_calls_unused;
+    int shadow_culling;              /* the mode used: LC_SHADOW_CULLING_ON, _OFF or _VERIFY */
+    uint64_t shadow_cull_bytes;      /* memory of the culling structure (0 when not built) */
 } lc_render_stats;
 
 /* Zeroes stats. */

@@ -1,5 +1,6 @@
 #include "lamp/shadow.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "qmc/qmc.h"
@@ -312,4 +313,25 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
         stats->early_exit = n < g.max;
     }
     return 1.0f - fac / (float)n;
+}
+
+uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3 *out)
+{
+    if (!query || !query->lamp || !query->origins || origin >= query->origin_count ||
+        query->origin_count > LC_SHADOW_MAX_ORIGINS)
+        return 0;
+    uint32_t samples = lc_shadow_samples(query->lamp);
+    float soft = query->lamp->shadow_soft_size;
+    if (samples * samples < 2 || soft == 0.0f || !isfinite(soft))
+        return 0;
+    lc_vec3 ru, rv, lamp = query->lamp_position;
+    lc_shadow_basis(query, query->origins[origin], &ru, &rv);
+    const uint32_t n = LC_SHADOW_REGION_SIDES;
+    double radius = 0.5 * fabs((double)soft) * (1.0 + 1e-6) / cos(LC_SHADOW_PI / n);
+    for (uint32_t k = 0; k < n; k++) {
+        double a = 2.0 * LC_SHADOW_PI * k / n, c = radius * cos(a), s = radius * sin(a);
+        out[k] = lc_v3((float)(lamp.x + c * ru.x + s * rv.x), (float)(lamp.y + c * ru.y + s * rv.y),
+                       (float)(lamp.z + c * ru.z + s * rv.z));
+    }
+    return n;
 }

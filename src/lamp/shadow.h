@@ -90,4 +90,15 @@ uint32_t lc_shadow_max_samples(const lc_shadow_query *query);
 float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_fn occluded,
                                void *ctx, lc_shadow_stats *stats);
 
+/* The sample region of the rays from origins[origin] as a convex polygon (shadow culling,
+ * accel/shaft.h): every end point lc_shadow_light_fraction gives a ray from that origin lies
+ * inside it, up to the float rounding of the end point. For the disc it is the regular
+ * LC_SHADOW_REGION_SIDES-gon circumscribing the disc (radius soft_size/2, grown by 1e-6) in
+ * that origin's (ru, rv) basis: the end points are lamp + dx·ru + dy·rv with (dx, dy) in the
+ * disc, and the map is affine, so the polygon holds them whatever the basis' rounding.
+ * Writes at most LC_SHADOW_REGION_SIDES points and returns their count, or 0 when the rays
+ * have no region to cull over (hard shadows, soft size 0, a bad query). Pure. */
+enum { LC_SHADOW_REGION_SIDES = 8 };
+uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3 *out);
+
 #endif

@@ -161,6 +161,7 @@ lc_status lc_render_triangle_counts(const lc_scene *scene, uint64_t *counts, lc_
 
 void lc_render_state_free(lc_render_state *state)
 {
+    lc_shaft_destroy(state->shaft);
     lc_accel_destroy(state->accel);
     for (int i = 0; i < state->mesh_count; i++)
         lc_mesh_free(&state->meshes[i].mesh);
@@ -221,6 +222,17 @@ static lc_status check_memory(const lc_scene *scene, uint64_t extra_faces, uint6
         }
     }
     return LC_OK;
+}
+
+lc_accel_mesh *lc_render_accel_meshes(const lc_render_state *state)
+{
+    lc_accel_mesh *am = calloc((size_t)(state->mesh_count ? state->mesh_count : 1), sizeof *am);
+    for (int i = 0; am && i < state->mesh_count; i++) {
+        am[i].mesh = &state->meshes[i].mesh;
+        am[i].layer_mask = state->meshes[i].object->layers;
+        am[i].casts_shadows = state->meshes[i].material->use_cast_shadows;
+    }
+    return am;
 }
 
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag)
@@ -288,15 +300,10 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
         }
     }
 
-    lc_accel_mesh *am = calloc((size_t)(state->mesh_count ? state->mesh_count : 1), sizeof *am);
+    lc_accel_mesh *am = lc_render_accel_meshes(state);
     if (!am) {
         lc_render_state_free(state);
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    }
-    for (int i = 0; i < state->mesh_count; i++) {
-        am[i].mesh = &state->meshes[i].mesh;
-        am[i].layer_mask = state->meshes[i].object->layers;
-        am[i].casts_shadows = state->meshes[i].material->use_cast_shadows;
     }
     st = lc_accel_create(am, (uint32_t)state->mesh_count, &state->accel, diag);
     free(am);

@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "accel/accel.h"
+#include "accel/shaft.h"
 #include "geom/mesh.h"
 #include "lucerna/render.h"
 #include "render/camera.h"
@@ -42,6 +43,8 @@ typedef struct lc_render_state {
     lc_shade_lamp *lamps;
     const char **lamp_names;
     uint64_t triangles;
+    lc_shadow_culling shadow_culling; /* ON, OFF or VERIFY (render/shadow_cull.h) */
+    lc_shaft *shaft;                /* the culling structure; NULL when not culling */
     lc_shadow_ray_hook shadow_ray_hook; /* NULL in lc_render */
     void *shadow_ray_hook_ctx;
 } lc_render_state;
@@ -49,6 +52,10 @@ typedef struct lc_render_state {
 /* Builds the state for `scene`. On error everything built so far is freed. */
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag);
 void lc_render_state_free(lc_render_state *state);
+
+/* The state's meshes as the accelerators take them (mesh index = accel index): layers and
+ * the cast-shadow flag of each. A new array (free it), or NULL when out of memory. */
+lc_accel_mesh *lc_render_accel_meshes(const lc_render_state *state);
 
 /* lc_render with the state's shadow_ray_hook set to (hook, hook_ctx); lc_render passes NULL. */
 lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options,

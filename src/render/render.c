@@ -17,6 +17,7 @@
 #include "core/diag.h"
 #include "io/image.h"
 #include "render/prepare.h"
+#include "render/shadow_cull.h"
 #include "render/tile.h"
 
 enum { TILE_SIZE = 64 };
@@ -129,6 +130,12 @@ static lc_status fill_stats(lc_render_stats *stats, const render_job *job,
     stats->shading_points = job->counts.shading_points;
     stats->shadow_rays = job->counts.shadow_rays;
     stats->adaptive_early_exits = job->counts.adaptive_early_exits;
+    stats->shadow_calls = job->counts.shadow_calls;
+    stats->shadow_calls_culled_lit = job->counts.culled_lit;
+    stats->shadow_calls_culled_occluded = job->counts.culled_occluded;
+    stats->shadow_calls_unused = job->counts.unused;
+    stats->shadow_culling = state->shadow_culling;
+    stats->shadow_cull_bytes = lc_shaft_memory_bytes(state->shaft);
     stats->lamp_count = state->lamp_count;
     for (int i = 0; i < state->lamp_count; i++) {
         stats->lamp_names[i] = state->lamp_names[i];
@@ -192,6 +199,9 @@ lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *opt
                                width, height, x0, y0, x1, y1);
     }
 
+    if ((unsigned)options->shadow_culling > LC_SHADOW_CULLING_VERIFY)
+        return lc_diag_set(diag, LC_ERROR_INVALID, NULL, 0, 0, "--shadow-culling",
+                           "expected on, off or verify; got mode %d", (int)options->shadow_culling);
     double t_build = now_seconds();
     lc_render_state state;
     lc_status st = lc_render_state_build(&state, scene, diag);
@@ -199,6 +209,14 @@ lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *opt
         return st;
     state.shadow_ray_hook = hook;
     state.shadow_ray_hook_ctx = hook_ctx;
+    lc_shadow_culling culling = options->shadow_culling != LC_SHADOW_CULLING_SCENE
+                                    ? options->shadow_culling
+                                    : (lc_shadow_culling)(scene->render.shadow_culling + 1);
+    st = lc_shadow_cull_prepare(&state, culling, diag);
+    if (st != LC_OK) {
+        lc_render_state_free(&state);
+        return st;
+    }
     double t_render = now_seconds();
 
     render_job job;
@@ -244,6 +262,13 @@ lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *opt
                          lc_status_string(job.status));
     else if (atomic_load(&job.cancelled))
         st = lc_diag_set(diag, LC_ERROR_INTERRUPTED, NULL, 0, 0, NULL, "the render was interrupted");
+    else if (job.counts.cull_mismatches > 0)
+        st = lc_diag_set(diag, LC_ERROR_INTERNAL, NULL, 0, 0, NULL,
+                         "shadow culling verify: %llu shadow calls were proved lit but the rays "
+                         "gave less (first: pixel %d %d, lamp \"%s\", traced %.9g)",
+                         (unsigned long long)job.counts.cull_mismatches, job.counts.mismatch_x,
+                         job.counts.mismatch_y, state.lamp_names[job.counts.mismatch_lamp],
+                         (double)job.counts.mismatch_value);
 
     if (st == LC_OK && stats) {
         st = fill_stats(stats, &job, &state, started + 1, diag);

@@ -12,10 +12,12 @@
 #include "core/diag.h"
 #include "core/rng.h"
 #include "lamp/shadow.h"
+#include "render/shadow_cull.h"
 
 lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count)
 {
     memset(counts, 0, sizeof *counts);
+    counts->mismatch_pixel = UINT64_MAX;
     counts->lamp_shadow_rays = calloc((size_t)(lamp_count > 0 ? lamp_count : 1), sizeof(uint64_t));
     return counts->lamp_shadow_rays ? LC_OK : LC_ERROR_NOMEM;
 }
@@ -26,6 +28,16 @@ void lc_tile_counts_add(lc_tile_counts *into, const lc_tile_counts *from, int la
     into->shading_points += from->shading_points;
     into->shadow_rays += from->shadow_rays;
     into->adaptive_early_exits += from->adaptive_early_exits;
+    into->shadow_calls += from->shadow_calls;
+    into->culled_lit += from->culled_lit;
+    into->culled_occluded += from->culled_occluded;
+    into->unused += from->unused;
+    into->cull_mismatches += from->cull_mismatches;
+    if (from->mismatch_pixel < into->mismatch_pixel) {
+        into->mismatch_pixel = from->mismatch_pixel;
+        into->mismatch_x = from->mismatch_x, into->mismatch_y = from->mismatch_y;
+        into->mismatch_lamp = from->mismatch_lamp, into->mismatch_value = from->mismatch_value;
+    }
     if (into->lamp_shadow_rays && from->lamp_shadow_rays)
         for (int i = 0; i < lamp_count; i++)
             into->lamp_shadow_rays[i] += from->lamp_shadow_rays[i];
@@ -197,8 +209,22 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     /* isec.lay: the lamp's layers with Layer or "This Layer Only" shadows, else all. */
     o.layer_mask = (lamp->lamp->use_own_layer || lamp->lamp->use_shadow_layer) ? lamp->layers : 0xFFFFFFFFu;
     lc_shadow_stats st;
-    float f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    memset(&st, 0, sizeof st);
+    bool lit = lc_shadow_cull_lit(state, &q, &o.skip, o.layer_mask);
+    float f = 1.0f;
+    if (!lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY)
+        f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    if (lit && f != 1.0f) {
+        c->counts->cull_mismatches++;
+        if (pixel < c->counts->mismatch_pixel) {
+            c->counts->mismatch_pixel = pixel;
+            c->counts->mismatch_x = c->sx, c->counts->mismatch_y = c->sy;
+            c->counts->mismatch_lamp = lamp_index, c->counts->mismatch_value = f;
+        }
+    }
     if (c->owned) {
+        c->counts->culled_lit += lit ? 1u : 0u;
+        c->counts->shadow_calls += !lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY ? 1u : 0u;
         c->counts->shadow_rays += st.rays;
         c->counts->lamp_shadow_rays[lamp_index] += st.rays;
         c->counts->adaptive_early_exits += st.early_exit ? 1u : 0u;
@@ -263,12 +289,15 @@ static void shade_at(const lc_render_state *state, const hit_group *g, int sx, i
     in.use_raytrace = scene->render.use_raytrace;
     in.material = rm->material;
     memcpy(in.world_ambient, scene->world.ambient_color, sizeof in.world_ambient);
+    in.skip_unused_shadows = state->shadow_culling != LC_SHADOW_CULLING_OFF;
     shade_ctx ctx = {state, g, sx, sy, mask, sample, a, fn, owned, counts, rays};
     lc_shade_result res;
     lc_shade_sample(&in, state->lamps, state->lamp_count, light_fraction, &ctx, &res);
     memcpy(out_rgb, res.combined, 3 * sizeof(float));
-    if (owned)
+    if (owned) {
         counts->shading_points++;
+        counts->unused += (uint64_t)res.shadows_unused;
+    }
 }
 
 static bool trace(const lc_render_state *state, float xs, float ys, lc_accel_hit *hit)

@@ -14,6 +14,13 @@
 typedef struct lc_tile_counts {
     uint64_t camera_rays, shading_points, shadow_rays, adaptive_early_exits;
     uint64_t *lamp_shadow_rays;     /* one per lamp */
+    /* Shadow estimator calls: traced, proved lit / occluded, skipped as unused. */
+    uint64_t shadow_calls, culled_lit, culled_occluded, unused;
+    /* VERIFY: calls (ring pixels too) whose proof the rays contradicted, and the first of
+     * them by pixel id (UINT64_MAX when none): lamp and the traced value. */
+    uint64_t cull_mismatches, mismatch_pixel;
+    int mismatch_x, mismatch_y, mismatch_lamp;
+    float mismatch_value;
 } lc_tile_counts;
 
 lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count);

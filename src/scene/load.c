@@ -17,7 +17,7 @@ static const char *const top_keys[] = {"format", "compat", "render", "world", "c
 static const char *const render_keys[] = {
     "resolution_x", "resolution_y", "resolution_percentage", "use_antialiasing",
     "antialiasing_samples", "pixel_filter_type", "filter_size", "use_shadows", "use_raytrace",
-    "layers", "color_management", "dither_intensity", "seed", "threads", NULL};
+    "layers", "color_management", "dither_intensity", "seed", "threads", "shadow_culling", NULL};
 static const char *const world_keys[] = {"horizon_color", "zenith_color", "use_sky_blend",
                                          "ambient_color", NULL};
 static const char *const camera_keys[] = {
@@ -42,6 +42,7 @@ static const char *const any_object_keys[] = {"name", "type", "location", "rotat
 static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
                                            "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
 static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
+static const char *const shadow_culling_names[] = {"ON", "OFF", "VERIFY", NULL};
 static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
 static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
 static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
@@ -174,7 +175,9 @@ static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_sett
                lc_get_enum(c, map, "render", "color_management", color_management_names, &cm) &&
                lc_get_float(c, map, "render", "dither_intensity", closed(0, 2),
                             &r->dither_intensity) &&
-               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads));
+               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads) &&
+               lc_get_enum(c, map, "render", "shadow_culling", shadow_culling_names,
+                           &r->shadow_culling));
     if (ok && map) {
         const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
         if (n) {

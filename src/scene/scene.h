@@ -44,6 +44,7 @@ typedef struct lc_render_settings {
     float dither_intensity;         /* 0 … 2 */
     uint32_t seed;
     int threads;                    /* 0 = all cores */
+    int shadow_culling;             /* 0 ON, 1 OFF, 2 VERIFY (render.shadow_culling) */
 } lc_render_settings;
 
 typedef struct lc_world {

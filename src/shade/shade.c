@@ -104,8 +104,19 @@ static void shade_one_light(const lc_shade_input *in, const lc_shade_lamp *sl, i
         i *= visifac * mat->diffuse_intensity;
     float i_noshad = i;
 
+    /* The specular shader's value, when the specular below runs at all for some shadow. */
+    bool spec_on = mat->specular_intensity != 0.0f && lamp->use_specular && !lamp->use_only_shadow &&
+                   phongcorr > 0.0f;
+    float spec_value = spec_on ? specular_shader(mat, n, l, v) : 0.0f;
+
     float shadfac = 1.0f;
-    if (receives && ray_shadow) {
+    /* Unused shadow: with i ≤ 0 (or NaN) i·shadfac adds no diffuse light, no shadow colour
+     * (i_noshad ≤ i·shadfac) and no Only Shadow term, whatever shadfac in [0, 1]; with a zero
+     * specular value the specular adds ±0. So shadfac = 1 gives the same bits. */
+    bool unused = in->skip_unused_shadows && !(i > 0.0f) && spec_value == 0.0f;
+    if (receives && ray_shadow && unused)
+        out->shadows_unused++;
+    if (receives && ray_shadow && !unused) {
         /* Computed even where i ≤ 0: the specular may still need it. */
         shadfac = light_fraction ? light_fraction(ctx, index, sl, in) : 1.0f;
         if (lamp->use_only_shadow && i > 0.0f) {
@@ -141,7 +152,8 @@ static void shade_one_light(const lc_shade_input *in, const lc_shade_lamp *sl, i
     shadfac *= phongcorr;
     if (shadfac > 0.0f && mat->specular_intensity != 0.0f && lamp->use_specular &&
         !lamp->use_only_shadow) {
-        float t = shadfac * mat->specular_intensity * visifac * specular_shader(mat, n, l, v);
+        float t = shadfac * mat->specular_intensity * visifac *
+                  (spec_on ? spec_value : specular_shader(mat, n, l, v));
         for (int c = 0; c < 3; c++)
             out->spec[c] += t * lacol[c] * speccol[c];
     }

@@ -27,6 +27,8 @@ typedef struct lc_shade_input {
     bool use_raytrace;            /* scene R_RAYTRACE: without it lamps lose LA_SHAD_RAY */
     const lc_material *material;
     float world_ambient[3];       /* world ambr, ambg, ambb */
+    bool skip_unused_shadows;     /* do not compute a shadow that cannot change the result:
+                                     diffuse ≤ 0 (or NaN) and a specular term of exactly 0 */
 } lc_shade_input;
 
 /* A lamp ready for shading (a LampRen). */
@@ -51,6 +53,7 @@ typedef struct lc_shade_result {
     float emit[3];     /* material colour × emit */
     float ambient[3];  /* material ambient × world ambient */
     float combined[3]; /* the pixel colour (alpha is 1: no transparency) */
+    int shadows_unused; /* lamps whose shadow skip_unused_shadows left out */
 } lc_shade_result;
 
 /* Fills `lamp` for shading: colour from lc_lamp_shading_color, position and layers as

@@ -16,7 +16,7 @@
 static const char render_help[] =
     "usage: lucerna render SCENE [-o OUT] [--depth 8|16] [--set KEY=VALUE]... [--threads N]\n"
     "                      [--region X0 Y0 X1 Y1] [--progress auto|bar|lines|none] [--stats FILE|-]\n"
-    "                      [--save-partial]\n"
+    "                      [--save-partial] [--shadow-culling on|off|verify]\n"
     "\n"
     "Renders SCENE (YAML or JSON, format lucerna/1) to an image.\n"
     "\n"
@@ -29,6 +29,9 @@ static const char render_help[] =
     "  --stats FILE|-    write work counts and timings as JSON\n"
     "  --save-partial    when interrupted (SIGINT, SIGTERM), still write the finished tiles\n"
     "                    (the others transparent black); the exit status stays 1\n"
+    "  --shadow-culling M  on: answer soft shadows that provably reach the whole lamp without\n"
+    "                    rays (the same image); off: trace every ray; verify: prove and trace,\n"
+    "                    exit 1 if a proof disagrees (default: render.shadow_culling, on)\n"
     "\n"
     "Exit status: 0 done, 1 rendering or writing failed, 2 bad command line or scene.\n";
 
@@ -106,7 +109,13 @@ static int write_stats(const char *path, const lc_render_stats *s, double load, 
         json_string(f, s->lamp_names[i]);
         fprintf(f, ": {\"shadow_rays\": %llu}", (unsigned long long)s->lamp_shadow_rays[i]);
     }
-    fprintf(f, "}, \"seconds\": {\"load\": %.6f, \"build\": %.6f, \"render\": %.6f, \"total\": %.6f}, "
+    static const char *const modes[] = {"scene", "on", "off", "verify"};
+    fprintf(f, "}, \"shadow_calls\": %llu, \"shadow_calls_culled\": {\"lit\": %llu, \"occluded\": %llu}, "
+               "\"shadow_calls_unused\": %llu, \"shadow_culling\": \"%s\", \"shadow_cull_bytes\": %llu",
+            (unsigned long long)s->shadow_calls, (unsigned long long)s->shadow_calls_culled_lit,
+            (unsigned long long)s->shadow_calls_culled_occluded, (unsigned long long)s->shadow_calls_unused,
+            modes[s->shadow_culling & 3], (unsigned long long)s->shadow_cull_bytes);
+    fprintf(f, ", \"seconds\": {\"load\": %.6f, \"build\": %.6f, \"render\": %.6f, \"total\": %.6f}, "
                "\"peak_rss_bytes\": %lld, \"threads\": %d, \"triangles\": %llu}\n",
             load, s->seconds_build, s->seconds_render, total, (long long)ru.ru_maxrss * 1024LL,
             s->threads, (unsigned long long)s->triangles);
@@ -179,7 +188,8 @@ int lc_cli_render(int argc, char **argv)
             continue;
         }
         bool takes_value = !strcmp(a, "-o") || !strcmp(a, "--depth") || !strcmp(a, "--set") ||
-                           !strcmp(a, "--threads") || !strcmp(a, "--progress") || !strcmp(a, "--stats");
+                           !strcmp(a, "--threads") || !strcmp(a, "--progress") || !strcmp(a, "--stats") ||
+                           !strcmp(a, "--shadow-culling");
         if (takes_value && !next)
             return lc_cli_usage_error("render", "%s needs a value", a);
         if (!strcmp(a, "-o")) {
@@ -198,6 +208,16 @@ int lc_cli_render(int argc, char **argv)
             progress_text = next;
         } else if (!strcmp(a, "--stats")) {
             stats_path = next;
+        } else if (!strcmp(a, "--shadow-culling")) {
+            if (!strcmp(next, "on"))
+                options.shadow_culling = LC_SHADOW_CULLING_ON;
+            else if (!strcmp(next, "off"))
+                options.shadow_culling = LC_SHADOW_CULLING_OFF;
+            else if (!strcmp(next, "verify"))
+                options.shadow_culling = LC_SHADOW_CULLING_VERIFY;
+            else
+                return lc_cli_usage_error("render", "--shadow-culling: expected on, off or verify; got \"%s\"",
+                                          next);
         } else if (a[0] == '-' && a[1] != '\0') {
             return lc_cli_usage_error("render", "unknown option \"%s\"", a);
         } else if (!scene_path) {
