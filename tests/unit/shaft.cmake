@@ -1,0 +1,1 @@
+lc_test(shaft unit/test_shaft.c unit lc_accel)
