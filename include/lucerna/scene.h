@@ -49,6 +49,14 @@ lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_f
                                const char *const *sets, int set_count, lc_scene **out,
                                lc_diag *diag);
 
+/* As lc_scene_load, choosing the scene named `scene_name` in a file that holds several
+ * (a .blend, once Lucerna reads them); NULL takes the file's own (active) scene. A Lucerna
+ * scene file holds exactly one scene, so for one a non-NULL `scene_name` is LC_ERROR_INVALID
+ * ("--scene is for .blend files"). */
+lc_status lc_scene_load_named(const char *path, const char *scene_name,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag);
+
 /* Frees a scene; NULL is a no-op. */
 void lc_scene_destroy(lc_scene *scene);
 
@@ -68,6 +76,53 @@ const char *lc_scene_object_name(const lc_scene *scene, int index);
 /* The lamp of the LAMP object named `name`, or NULL if there is none (or the object is a
  * mesh). The pointer lives as long as the scene; its curve is built. */
 const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name);
+
+/* ---- writing (scene-format.md, "Converted files") ----
+ *
+ * The writer turns a loaded scene back into a complete lucerna/1 file: `format`, `compat`
+ * and every section with every key, in the order scene-format.md lists them, defaults
+ * written out, floats in the shortest decimal that reads back to the same bits. Loading the
+ * output gives the same scene, so it renders bit for bit the same image, and writing that
+ * scene again gives the same text. Names are double-quoted (JSON escapes); inline meshes stay
+ * inline (one vertex or face per line), primitives stay primitives, and a mesh file is
+ * referenced by a path relative to the output file's folder. */
+
+typedef enum lc_scene_syntax {
+    LC_SCENE_SYNTAX_AUTO = 0, /* lc_scene_write: JSON for a path ending in .json (any case),
+                               * else YAML; lc_scene_write_memory: YAML */
+    LC_SCENE_SYNTAX_YAML = 1,
+    LC_SCENE_SYNTAX_JSON = 2
+} lc_scene_syntax;
+
+typedef struct lc_scene_write_options {
+    lc_scene_syntax syntax;
+    /* YAML only: text written first, each of its lines as a "# " comment; NULL for none.
+     * (JSON has no comments.) */
+    const char *comment;
+    /* lc_scene_write_memory only: the folder mesh file paths are made relative to (the
+     * folder the text will be saved in); NULL or "" = the current folder. lc_scene_write
+     * uses the output file's folder. */
+    const char *mesh_folder;
+} lc_scene_write_options;
+
+/* All zero: AUTO syntax, no comment, the current folder. */
+void lc_scene_write_options_init(lc_scene_write_options *options);
+
+/* Writes `scene` to `path`: the text goes to a temporary file beside it that is renamed over
+ * `path` when complete, so `path` is either untouched or the whole new file, never a part.
+ * `options` may be NULL (the defaults). Returns LC_ERROR_IO when the file or its folder
+ * cannot be written (or a mesh file the scene references no longer resolves),
+ * LC_ERROR_NOMEM, or LC_ERROR_INTERNAL if the scene holds a value the writer cannot name;
+ * diag (may be NULL) says why. The scene is only read: any number of threads may write the
+ * same scene at once, to different paths. */
+lc_status lc_scene_write(const lc_scene *scene, const char *path,
+                         const lc_scene_write_options *options, lc_diag *diag);
+
+/* As lc_scene_write into memory: on success *text is a new NUL-terminated buffer of *size
+ * bytes (without the NUL) that the caller frees with free(); on failure *text is NULL and
+ * *size 0. */
+lc_status lc_scene_write_memory(const lc_scene *scene, const lc_scene_write_options *options,
+                                char **text, size_t *size, lc_diag *diag);
 
 /* Parses a compat value: "2.49" or "2.79" (also "2.490" and the like: compared as numbers).
  * Returns LC_ERROR_INVALID for anything else, leaving *out alone. */

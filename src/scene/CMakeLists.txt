@@ -1,5 +1,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-# lc_geom for the primitive defaults, lc_shade for lc_material_init.
-lc_module(scene SOURCES ${SRC} DEPS lc_geom lc_shade lc_lamp lc_core PkgConfig::FYAML)
+# lc_geom for the primitive defaults, lc_shade for lc_material_init, lc_io for the writer's
+# temporary file.
+lc_module(scene SOURCES ${SRC} DEPS lc_geom lc_shade lc_lamp lc_io lc_core PkgConfig::FYAML)

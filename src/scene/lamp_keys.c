@@ -4,32 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene/values.h"
-
-static const char *const lamp_keys[] = {
-    "type", "color", "energy", "distance", "falloff_type", "linear_attenuation",
-    "quadratic_attenuation", "constant_coefficient", "linear_coefficient",
-    "quadratic_coefficient", "falloff_curve", "use_sphere", "use_negative", "use_own_layer",
-    "use_diffuse", "use_specular", "shadow_method", "shadow_ray_sample_method",
-    "shadow_ray_samples", "shadow_soft_size", "shadow_adaptive_threshold", "use_only_shadow",
-    "use_shadow_layer", "shadow_color", NULL};
-
-static const char *const curve_keys[] = {"points", "handle_types", "extend", "use_clip", NULL};
-
-/* Index order = lc_falloff values. */
-static const char *const falloff_names[] = {
-    "CONSTANT", "INVERSE_LINEAR", "INVERSE_SQUARE", "CUSTOM_CURVE",
-    "LINEAR_QUADRATIC_WEIGHTED", "INVERSE_COEFFICIENTS", NULL};
-static const char *const falloff_names_249[] = {
-    "CONSTANT", "INVERSE_LINEAR", "INVERSE_SQUARE", "CUSTOM_CURVE",
-    "LINEAR_QUADRATIC_WEIGHTED", NULL};
-/* Index order = lc_handle values. */
-static const char *const handle_names[] = {"AUTO", "VECTOR", "AUTO_CLAMPED", NULL};
-static const char *const handle_names_249[] = {"AUTO", "VECTOR", NULL};
-static const char *const extend_names[] = {"EXTRAPOLATED", "HORIZONTAL", NULL};
-static const char *const lamp_type_names[] = {"POINT", NULL};
-static const char *const shadow_method_names[] = {"NOSHADOW", "RAY_SHADOW", NULL};
-static const char *const sample_method_names[] = {"ADAPTIVE_QMC", "CONSTANT_QMC", NULL};
+#include "scene/fields.h"
 
 static bool compat_gated(lc_load_ctx *c, const lc_yaml_node *node, const char *path,
                          const char *const *names_249, const char *what)
@@ -79,7 +54,7 @@ static bool parse_points(lc_load_ctx *c, const lc_yaml_node *node, const char *p
 static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                         lc_curve *curve)
 {
-    if (!lc_check_keys(c, map, path, curve_keys))
+    if (!lc_check_fields(c, map, path, lc_curve_fields, ~0u))
         return false;
     char p[LC_DIAG_PATH_MAX];
     const lc_yaml_node *points = lc_yaml_get(map, "points");
@@ -99,15 +74,15 @@ static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *pat
             char pi[LC_DIAG_PATH_MAX];
             int h;
             lc_path_index(pi, p, i);
-            if (!lc_read_enum(c, handles->items[i], pi, handle_names, &h))
+            if (!lc_read_enum(c, handles->items[i], pi, lc_handle_names, &h))
                 return false;
             if (h == LC_HANDLE_AUTO_CLAMPED && c->compat == LC_COMPAT_249)
-                return compat_gated(c, handles->items[i], pi, handle_names_249, "AUTO_CLAMPED");
+                return compat_gated(c, handles->items[i], pi, lc_handle_names_249, "AUTO_CLAMPED");
             curve->points[i].handle = (lc_handle)h;
         }
     }
     int extend = (int)curve->extend;
-    if (!lc_get_enum(c, map, path, "extend", extend_names, &extend))
+    if (!lc_get_enum(c, map, path, "extend", lc_extend_names, &extend))
         return false;
     curve->extend = (lc_extend)extend;
     return lc_get_bool(c, map, path, "use_clip", &curve->use_clip);
@@ -115,55 +90,27 @@ static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *pat
 
 bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc_lamp *lamp)
 {
-    if (!lc_check_keys(c, map, path, lamp_keys))
+    if (!lc_check_fields(c, map, path, lc_lamp_fields, ~0u))
         return false;
     /* Work on a copy so that *lamp is untouched on failure (lc_lamp_apply_sets). */
     lc_lamp *l = malloc(sizeof *l);
     if (!l)
         return lc_fail_nomem(c, map, path);
     *l = *lamp;
-    int type = (int)l->type, falloff = (int)l->falloff_type, method = (int)l->shadow_method;
-    int sampling = l->shadow_ray_sample_method == LC_SHADOW_CONSTANT_QMC ? 1 : 0;
-    bool ok = lc_get_enum(c, map, path, "type", lamp_type_names, &type) &&
-              lc_get_floats(c, map, path, "color", 3, LC_RANGE_NONNEG, l->color) &&
-              lc_get_float(c, map, path, "energy", LC_RANGE_NONNEG, &l->energy) &&
-              lc_get_float(c, map, path, "distance", LC_RANGE_POS, &l->distance) &&
-              lc_get_enum(c, map, path, "falloff_type", falloff_names, &falloff);
-    if (ok && falloff == LC_FALLOFF_INVERSE_COEFFICIENTS && c->compat == LC_COMPAT_249) {
+    bool ok = lc_get_fields(c, map, path, lc_lamp_fields, ~0u, l);
+    if (ok && l->falloff_type == LC_FALLOFF_INVERSE_COEFFICIENTS && c->compat == LC_COMPAT_249) {
         char p[LC_DIAG_PATH_MAX];
         lc_path_key(p, path, "falloff_type");
-        ok = compat_gated(c, lc_yaml_get(map, "falloff_type"), p, falloff_names_249,
+        ok = compat_gated(c, lc_yaml_get(map, "falloff_type"), p, lc_falloff_names_249,
                           "INVERSE_COEFFICIENTS");
     }
-    ok = ok && lc_get_float(c, map, path, "linear_attenuation", LC_RANGE_UNIT, &l->linear_attenuation) &&
-         lc_get_float(c, map, path, "quadratic_attenuation", LC_RANGE_UNIT, &l->quadratic_attenuation) &&
-         lc_get_float(c, map, path, "constant_coefficient", LC_RANGE_NONNEG, &l->constant_coefficient) &&
-         lc_get_float(c, map, path, "linear_coefficient", LC_RANGE_NONNEG, &l->linear_coefficient) &&
-         lc_get_float(c, map, path, "quadratic_coefficient", LC_RANGE_NONNEG, &l->quadratic_coefficient);
     if (ok) {
         const lc_yaml_node *curve = lc_yaml_get(map, "falloff_curve");
         char p[LC_DIAG_PATH_MAX];
         lc_path_key(p, path, "falloff_curve");
         ok = !curve || parse_curve(c, curve, p, &l->falloff_curve);
     }
-    ok = ok && lc_get_bool(c, map, path, "use_sphere", &l->use_sphere) &&
-         lc_get_bool(c, map, path, "use_negative", &l->use_negative) &&
-         lc_get_bool(c, map, path, "use_own_layer", &l->use_own_layer) &&
-         lc_get_bool(c, map, path, "use_diffuse", &l->use_diffuse) &&
-         lc_get_bool(c, map, path, "use_specular", &l->use_specular) &&
-         lc_get_enum(c, map, path, "shadow_method", shadow_method_names, &method) &&
-         lc_get_enum(c, map, path, "shadow_ray_sample_method", sample_method_names, &sampling) &&
-         lc_get_int(c, map, path, "shadow_ray_samples", 1, 16, &l->shadow_ray_samples) &&
-         lc_get_float(c, map, path, "shadow_soft_size", (lc_range){0, 100, false, false}, &l->shadow_soft_size) &&
-         lc_get_float(c, map, path, "shadow_adaptive_threshold", LC_RANGE_UNIT, &l->shadow_adaptive_threshold) &&
-         lc_get_bool(c, map, path, "use_only_shadow", &l->use_only_shadow) &&
-         lc_get_bool(c, map, path, "use_shadow_layer", &l->use_shadow_layer) &&
-         lc_get_floats(c, map, path, "shadow_color", 3, LC_RANGE_NONNEG, l->shadow_color);
     if (ok) {
-        l->type = (lc_lamp_type)type;
-        l->falloff_type = (lc_falloff)falloff;
-        l->shadow_method = method ? LC_SHADOW_RAY : LC_SHADOW_NONE;
-        l->shadow_ray_sample_method = sampling ? LC_SHADOW_CONSTANT_QMC : LC_SHADOW_ADAPTIVE_QMC;
         if (!lc_curve_update(&l->falloff_curve, c->compat))
             ok = lc_fail(c, map, path, "expected a usable falloff_curve; got one that cannot be built");
     }

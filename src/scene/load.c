@@ -7,61 +7,11 @@
 #include <string.h>
 
 #include "core/diag.h"
+#include "scene/fields.h"
 #include "scene/scene.h"
 #include "scene/values.h"
 
 enum { LC_SCENE_FILE_MAX = 1 << 30, LC_SCENE_MESH_MAX_VERTICES = 1 << 24 };
-
-static const char *const top_keys[] = {"format", "compat", "render", "world", "camera",
-                                       "materials", "objects", NULL};
-static const char *const render_keys[] = {
-    "resolution_x", "resolution_y", "resolution_percentage", "use_antialiasing",
-    "antialiasing_samples", "pixel_filter_type", "filter_size", "use_shadows", "use_raytrace",
-    "layers", "color_management", "dither_intensity", "seed", "threads", NULL};
-static const char *const world_keys[] = {"horizon_color", "zenith_color", "use_sky_blend",
-                                         "ambient_color", NULL};
-static const char *const camera_keys[] = {
-    "type", "lens", "sensor_width", "sensor_height", "sensor_fit", "ortho_scale", "shift_x",
-    "shift_y", "clip_start", "clip_end", "location", "rotation_euler", "look_at", NULL};
-static const char *const material_keys[] = {
-    "name", "diffuse_color", "diffuse_intensity", "diffuse_shader", "roughness",
-    "diffuse_toon_size", "diffuse_toon_smooth", "darkness", "diffuse_fresnel",
-    "diffuse_fresnel_factor", "specular_color", "specular_intensity", "specular_hardness",
-    "specular_shader", "specular_ior", "specular_toon_size", "specular_toon_smooth",
-    "specular_slope", "ambient", "emit", "use_shadeless", "use_shadows", "use_cast_shadows",
-    "use_ray_shadow_bias", "use_full_oversampling", NULL};
-static const char *const mesh_object_keys[] = {"name", "type", "location", "rotation_euler",
-                                               "scale", "look_at", "layers", "material",
-                                               "use_smooth", "mesh", NULL};
-static const char *const lamp_object_keys[] = {"name", "type", "location", "rotation_euler",
-                                               "scale", "look_at", "layers", "lamp", NULL};
-static const char *const any_object_keys[] = {"name", "type", "location", "rotation_euler",
-                                              "scale", "look_at", "layers", "material",
-                                              "use_smooth", "mesh", "lamp", NULL};
-
-static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
-                                           "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
-static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
-static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
-static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
-static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
-                                                   "FRESNEL", NULL};
-static const char *const specular_shader_names[] = {"COOKTORR", "PHONG", "BLINN", "TOON",
-                                                    "WARDISO", NULL};
-static const char *const object_type_names[] = {"MESH", "LAMP", NULL};
-static const char *const primitive_names[] = {"PLANE", "CUBE", "UV_SPHERE", "ICO_SPHERE",
-                                              "CYLINDER", "GRID", NULL};
-static const char *const *const primitive_keys[] = {
-    (const char *const[]){"primitive", "radius", NULL},
-    (const char *const[]){"primitive", "radius", NULL},
-    (const char *const[]){"primitive", "segments", "ring_count", "size", NULL},
-    (const char *const[]){"primitive", "subdivisions", "size", NULL},
-    (const char *const[]){"primitive", "vertices", "radius", "depth", NULL},
-    (const char *const[]){"primitive", "x_subdivisions", "y_subdivisions", "radius", NULL},
-};
-static const char *const inline_mesh_keys[] = {"vertices", "faces", NULL};
-static const char *const file_mesh_keys[] = {"file", NULL};
-static const char *const any_mesh_keys[] = {"primitive", "vertices", "faces", "file", NULL};
 
 /* strdup is POSIX, not C11. */
 static char *copy_string(const char *text)
@@ -71,11 +21,6 @@ static char *copy_string(const char *text)
     if (copy)
         memcpy(copy, text, n);
     return copy;
-}
-
-static lc_range closed(double lo, double hi)
-{
-    return (lc_range){lo, hi, false, false};
 }
 
 lc_status lc_compat_parse(const char *text, lc_compat *out)
@@ -157,24 +102,8 @@ static int scaled(int resolution, int percentage)
 
 static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_settings *r)
 {
-    int filter = (int)r->pixel_filter_type, cm = (int)r->color_management;
-    long long seed = r->seed;
-    bool ok = !map ||
-              (lc_check_keys(c, map, "render", render_keys) &&
-               lc_get_int(c, map, "render", "resolution_x", 1, 65536, &r->resolution_x) &&
-               lc_get_int(c, map, "render", "resolution_y", 1, 65536, &r->resolution_y) &&
-               lc_get_int(c, map, "render", "resolution_percentage", 1, 100,
-                          &r->resolution_percentage) &&
-               lc_get_bool(c, map, "render", "use_antialiasing", &r->use_antialiasing) &&
-               lc_get_enum(c, map, "render", "pixel_filter_type", filter_names, &filter) &&
-               lc_get_float(c, map, "render", "filter_size", closed(0.5, 1.5), &r->filter_size) &&
-               lc_get_bool(c, map, "render", "use_shadows", &r->use_shadows) &&
-               lc_get_bool(c, map, "render", "use_raytrace", &r->use_raytrace) &&
-               lc_get_layers(c, map, "render", "layers", &r->layers) &&
-               lc_get_enum(c, map, "render", "color_management", color_management_names, &cm) &&
-               lc_get_float(c, map, "render", "dither_intensity", closed(0, 2),
-                            &r->dither_intensity) &&
-               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads));
+    bool ok = !map || (lc_check_fields(c, map, "render", lc_render_fields, ~0u) &&
+                       lc_get_fields(c, map, "render", lc_render_fields, ~0u, r));
     if (ok && map) {
         const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
         if (n) {
@@ -191,16 +120,9 @@ static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_sett
                 ok = false;
             }
         }
-        n = lc_yaml_get(map, "seed");
-        if (ok && n && lc_read_int(c, n, "render.seed", 0, 4294967295LL, &seed))
-            r->seed = (uint32_t)seed;
-        else if (n)
-            ok = false;
     }
     if (!ok)
         return false;
-    r->pixel_filter_type = (lc_pixel_filter)filter;
-    r->color_management = (lc_color_management)cm;
     r->width = scaled(r->resolution_x, r->resolution_percentage);
     r->height = scaled(r->resolution_y, r->resolution_percentage);
     if ((long long)r->width * r->height > LC_SCENE_MAX_PIXELS) {
@@ -218,11 +140,8 @@ static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_sett
 
 static bool parse_world(lc_load_ctx *c, const lc_yaml_node *map, lc_world *w)
 {
-    return !map || (lc_check_keys(c, map, "world", world_keys) &&
-                    lc_get_floats(c, map, "world", "horizon_color", 3, LC_RANGE_NONNEG, w->horizon_color) &&
-                    lc_get_floats(c, map, "world", "zenith_color", 3, LC_RANGE_NONNEG, w->zenith_color) &&
-                    lc_get_bool(c, map, "world", "use_sky_blend", &w->use_sky_blend) &&
-                    lc_get_floats(c, map, "world", "ambient_color", 3, LC_RANGE_NONNEG, w->ambient_color));
+    return !map || (lc_check_fields(c, map, "world", lc_world_fields, ~0u) &&
+                    lc_get_fields(c, map, "world", lc_world_fields, ~0u, w));
 }
 
 /* look_at replaces rotation_euler; giving both is ambiguous. */
@@ -249,20 +168,8 @@ static bool parse_camera(lc_load_ctx *c, const lc_yaml_node *map, lc_scene_camer
 {
     if (!map)
         return true;
-    int type = (int)cam->type, fit = (int)cam->sensor_fit;
-    bool ok = lc_check_keys(c, map, "camera", camera_keys) &&
-              lc_get_enum(c, map, "camera", "type", camera_type_names, &type) &&
-              lc_get_float(c, map, "camera", "lens", closed(1, 5000), &cam->lens) &&
-              lc_get_float(c, map, "camera", "sensor_width", LC_RANGE_POS, &cam->sensor_width) &&
-              lc_get_float(c, map, "camera", "sensor_height", LC_RANGE_POS, &cam->sensor_height) &&
-              lc_get_enum(c, map, "camera", "sensor_fit", sensor_fit_names, &fit) &&
-              lc_get_float(c, map, "camera", "ortho_scale", LC_RANGE_POS, &cam->ortho_scale) &&
-              lc_get_float(c, map, "camera", "shift_x", LC_RANGE_ANY, &cam->shift_x) &&
-              lc_get_float(c, map, "camera", "shift_y", LC_RANGE_ANY, &cam->shift_y) &&
-              lc_get_float(c, map, "camera", "clip_start", LC_RANGE_POS, &cam->clip_start) &&
-              lc_get_float(c, map, "camera", "clip_end", LC_RANGE_POS, &cam->clip_end) &&
-              lc_get_floats(c, map, "camera", "location", 3, LC_RANGE_ANY, cam->location) &&
-              lc_get_floats(c, map, "camera", "rotation_euler", 3, LC_RANGE_ANY, cam->rotation_euler) &&
+    bool ok = lc_check_fields(c, map, "camera", lc_camera_fields, ~0u) &&
+              lc_get_fields(c, map, "camera", lc_camera_fields, ~0u, cam) &&
               parse_look_at(c, map, "camera", cam->location, &cam->has_look_at, cam->look_at);
     if (!ok)
         return false;
@@ -276,8 +183,6 @@ static bool parse_camera(lc_load_ctx *c, const lc_yaml_node *map, lc_scene_camer
         return lc_fail(c, at, p, "expected clip_start < clip_end; got clip_start %g, clip_end %g",
                        (double)cam->clip_start, (double)cam->clip_end);
     }
-    cam->type = (lc_camera_type)type;
-    cam->sensor_fit = (lc_sensor_fit)fit;
     return true;
 }
 
@@ -303,34 +208,7 @@ static bool parse_unique_name(lc_load_ctx *c, const lc_yaml_node *map, const cha
 static bool parse_material(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                            lc_material *m)
 {
-    int diff = (int)m->diffuse_shader, spec = (int)m->specular_shader;
-    bool ok = lc_get_floats(c, map, path, "diffuse_color", 3, LC_RANGE_NONNEG, m->diffuse_color) &&
-              lc_get_float(c, map, path, "diffuse_intensity", LC_RANGE_UNIT, &m->diffuse_intensity) &&
-              lc_get_enum(c, map, path, "diffuse_shader", diffuse_shader_names, &diff) &&
-              lc_get_float(c, map, path, "roughness", closed(0, 3.14), &m->roughness) &&
-              lc_get_float(c, map, path, "diffuse_toon_size", closed(0, 3.14), &m->diffuse_toon_size) &&
-              lc_get_float(c, map, path, "diffuse_toon_smooth", LC_RANGE_UNIT, &m->diffuse_toon_smooth) &&
-              lc_get_float(c, map, path, "darkness", closed(0, 2), &m->darkness) &&
-              lc_get_float(c, map, path, "diffuse_fresnel", closed(0, 5), &m->diffuse_fresnel) &&
-              lc_get_float(c, map, path, "diffuse_fresnel_factor", closed(0, 5), &m->diffuse_fresnel_factor) &&
-              lc_get_floats(c, map, path, "specular_color", 3, LC_RANGE_NONNEG, m->specular_color) &&
-              lc_get_float(c, map, path, "specular_intensity", closed(0, 2), &m->specular_intensity) &&
-              lc_get_int(c, map, path, "specular_hardness", 1, 511, &m->specular_hardness) &&
-              lc_get_enum(c, map, path, "specular_shader", specular_shader_names, &spec) &&
-              lc_get_float(c, map, path, "specular_ior", closed(1, 10), &m->specular_ior) &&
-              lc_get_float(c, map, path, "specular_toon_size", closed(0, 1.53), &m->specular_toon_size) &&
-              lc_get_float(c, map, path, "specular_toon_smooth", LC_RANGE_UNIT, &m->specular_toon_smooth) &&
-              lc_get_float(c, map, path, "specular_slope", closed(0, 0.4), &m->specular_slope) &&
-              lc_get_float(c, map, path, "ambient", LC_RANGE_UNIT, &m->ambient) &&
-              lc_get_float(c, map, path, "emit", LC_RANGE_NONNEG, &m->emit) &&
-              lc_get_bool(c, map, path, "use_shadeless", &m->use_shadeless) &&
-              lc_get_bool(c, map, path, "use_shadows", &m->use_shadows) &&
-              lc_get_bool(c, map, path, "use_cast_shadows", &m->use_cast_shadows) &&
-              lc_get_bool(c, map, path, "use_ray_shadow_bias", &m->use_ray_shadow_bias) &&
-              lc_get_bool(c, map, path, "use_full_oversampling", &m->use_full_oversampling);
-    m->diffuse_shader = (lc_diffuse_shader)diff;
-    m->specular_shader = (lc_specular_shader)spec;
-    return ok;
+    return lc_get_fields(c, map, path, lc_material_fields, ~0u, m);
 }
 
 /* A top-level list section ("materials", "objects") of at most `max` items. */
@@ -361,7 +239,7 @@ static bool parse_materials(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s
         char p[LC_DIAG_PATH_MAX];
         lc_path_index(p, "materials", i);
         const lc_yaml_node *map = seq->items[i];
-        if (!lc_check_keys(c, map, p, material_keys) ||
+        if (!lc_check_fields(c, map, p, lc_material_fields, ~0u) ||
             !parse_unique_name(c, map, p, s->material_names, s->material_count, "material",
                                &s->material_names[i]))
             return false;
@@ -494,39 +372,27 @@ static bool parse_primitive(lc_load_ctx *c, const lc_yaml_node *map, const char 
 {
     int kind;
     lc_primitive *q = &mesh->primitive;
-    if (!lc_get_enum(c, map, path, "primitive", primitive_names, &kind) ||
-        !lc_check_keys(c, map, path, primitive_keys[kind]))
+    if (!lc_get_enum(c, map, path, "primitive", lc_primitive_names, &kind) ||
+        !lc_check_fields(c, map, path, lc_primitive_fields, 1u << kind))
         return false;
     mesh->source = LC_MESH_PRIMITIVE;
     *q = lc_primitive_default((lc_primitive_type)kind);
+    bool ok = lc_get_fields(c, map, path, lc_primitive_fields, 1u << kind, q);
     double vertices = 0;
-    bool ok = true;
     switch (q->type) {
     case LC_PRIMITIVE_PLANE:
     case LC_PRIMITIVE_CUBE:
-        ok = lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius);
         break;
     case LC_PRIMITIVE_UV_SPHERE:
-        ok = lc_get_int(c, map, path, "segments", 3, 100000, &q->segments) &&
-             lc_get_int(c, map, path, "ring_count", 3, 100000, &q->ring_count) &&
-             lc_get_float(c, map, path, "size", LC_RANGE_POS, &q->size);
         vertices = (double)q->segments * (q->ring_count - 1) + 2;
         break;
     case LC_PRIMITIVE_ICO_SPHERE:
-        ok = lc_get_int(c, map, path, "subdivisions", 1, 10, &q->subdivisions) &&
-             lc_get_float(c, map, path, "size", LC_RANGE_POS, &q->size);
         vertices = 10.0 * pow(4.0, q->subdivisions - 1) + 2;
         break;
     case LC_PRIMITIVE_CYLINDER:
-        ok = lc_get_int(c, map, path, "vertices", 3, 10000000, &q->vertices) &&
-             lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius) &&
-             lc_get_float(c, map, path, "depth", LC_RANGE_POS, &q->depth);
         vertices = 2.0 * q->vertices;
         break;
     case LC_PRIMITIVE_GRID:
-        ok = lc_get_int(c, map, path, "x_subdivisions", 2, 10000000, &q->x_subdivisions) &&
-             lc_get_int(c, map, path, "y_subdivisions", 2, 10000000, &q->y_subdivisions) &&
-             lc_get_float(c, map, path, "radius", LC_RANGE_POS, &q->radius);
         vertices = (double)q->x_subdivisions * q->y_subdivisions;
         break;
     }
@@ -546,12 +412,12 @@ static bool parse_mesh(lc_load_ctx *c, const lc_yaml_node *map, const char *path
     if (lc_yaml_get(map, "primitive"))
         return parse_primitive(c, map, path, mesh);
     if (lc_yaml_get(map, "file"))
-        return lc_check_keys(c, map, path, file_mesh_keys) &&
+        return lc_check_keys(c, map, path, lc_file_mesh_keys) &&
                parse_mesh_file(c, map, path, folder, mesh);
     if (lc_yaml_get(map, "vertices") || lc_yaml_get(map, "faces"))
-        return lc_check_keys(c, map, path, inline_mesh_keys) &&
+        return lc_check_keys(c, map, path, lc_inline_mesh_keys) &&
                parse_mesh_inline(c, map, path, mesh);
-    if (!lc_check_keys(c, map, path, any_mesh_keys))
+    if (!lc_check_keys(c, map, path, lc_any_mesh_keys))
         return false;
     return lc_fail(c, map, path, "expected a mesh given by `primitive`, `vertices` and `faces`, or `file`; got %s",
                    map->count ? "none of them" : "an empty mapping");
@@ -563,7 +429,7 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
     const lc_yaml_node *tn;
     int type;
     char p[LC_DIAG_PATH_MAX];
-    if (!lc_check_keys(c, map, path, any_object_keys))
+    if (!lc_check_fields(c, map, path, lc_object_fields, ~0u))
         return false;
     char **names = malloc((size_t)(s->object_count ? s->object_count : 1) * sizeof *names);
     if (!names)
@@ -575,11 +441,12 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
     if (!ok)
         return false;
     lc_path_key(p, path, "type");
-    if (!lc_require(c, map, path, "type", &tn) || !lc_read_enum(c, tn, p, object_type_names, &type))
+    if (!lc_require(c, map, path, "type", &tn) || !lc_read_enum(c, tn, p, lc_object_type_names, &type))
         return false;
     o->type = (lc_object_type)type;
     /* Keys of the other type are reported as unknown for this one. */
-    const char *const *own = o->type == LC_OBJECT_MESH ? mesh_object_keys : lamp_object_keys;
+    const char *own[LC_FIELDS_MAX + 1];
+    lc_field_names(lc_object_fields, 1u << o->type, own);
     for (size_t i = 0; i < map->count; i++) {
         const lc_yaml_node *k = map->items[2 * i];
         bool found = false;
@@ -588,19 +455,16 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
         if (!found) {
             lc_path_key(p, path, k->text);
             return lc_fail(c, k, p, "unknown key `%s` for a %s object (it belongs to %s objects)",
-                           k->text, object_type_names[type], object_type_names[1 - type]);
+                           k->text, lc_object_type_names[type], lc_object_type_names[1 - type]);
         }
     }
-    if (!lc_check_keys(c, map, path, o->type == LC_OBJECT_MESH ? mesh_object_keys : lamp_object_keys))
+    if (!lc_check_keys(c, map, path, own))
         return false;
     o->scale[0] = o->scale[1] = o->scale[2] = 1.0f;
     o->layers = 1u;
     o->material = -1;
-    if (!lc_get_floats(c, map, path, "location", 3, LC_RANGE_ANY, o->location) ||
-        !lc_get_floats(c, map, path, "rotation_euler", 3, LC_RANGE_ANY, o->rotation_euler) ||
-        !lc_get_floats(c, map, path, "scale", 3, LC_RANGE_ANY, o->scale) ||
-        !parse_look_at(c, map, path, o->location, &o->has_look_at, o->look_at) ||
-        !lc_get_layers(c, map, path, "layers", &o->layers))
+    if (!lc_get_fields(c, map, path, lc_object_fields, 1u << o->type, o) ||
+        !parse_look_at(c, map, path, o->location, &o->has_look_at, o->look_at))
         return false;
     for (int i = 0; i < 3; i++) {
         if (o->scale[i] == 0.0f) {
@@ -639,8 +503,7 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
     }
     const lc_yaml_node *mesh;
     lc_path_key(p, path, "mesh");
-    return lc_get_bool(c, map, path, "use_smooth", &o->use_smooth) &&
-           lc_require(c, map, path, "mesh", &mesh) && parse_mesh(c, mesh, p, folder, &o->mesh);
+    return lc_require(c, map, path, "mesh", &mesh) && parse_mesh(c, mesh, p, folder, &o->mesh);
 }
 
 static bool parse_objects(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s,
@@ -673,7 +536,7 @@ static bool parse_header(lc_load_ctx *c, const lc_yaml_node *root)
                        root ? got : "an empty document");
     }
     const lc_yaml_node *fmt, *compat;
-    if (!lc_check_keys(c, root, "", top_keys) || !lc_require(c, root, "", "format", &fmt))
+    if (!lc_check_fields(c, root, "", lc_top_fields, ~0u) || !lc_require(c, root, "", "format", &fmt))
         return false;
     if (fmt->kind != LC_YAML_SCALAR || strcmp(fmt->text, "lucerna/1") != 0) {
         lc_describe(fmt, got, sizeof got);
@@ -923,4 +786,17 @@ const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name)
         if (scene->objects[i].type == LC_OBJECT_LAMP && !strcmp(scene->objects[i].name, name))
             return &scene->objects[i].lamp;
     return NULL;
+}
+
+lc_status lc_scene_load_named(const char *path, const char *scene_name,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag)
+{
+    *out = NULL;
+    if (scene_name)
+        return lc_diag_set(diag, LC_ERROR_INVALID, path, 0, 0, "",
+                           "expected a .blend file for --scene \"%s\"; a Lucerna scene file "
+                           "holds one scene",
+                           scene_name);
+    return lc_scene_load(path, sets, set_count, out, diag);
 }

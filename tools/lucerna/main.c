@@ -11,6 +11,7 @@ static const char usage[] =
     "  render    render a scene to PNG, EXR or PFM\n"
     "  info      summarise a scene: objects, triangles, lamps, warnings\n"
     "  falloff   print a lamp's distance falloff\n"
+    "  convert   write a scene as a complete Lucerna scene file (YAML or JSON)\n"
     "\n"
     "  lucerna --version       print the version\n"
     "  lucerna --help          this text\n"
@@ -37,6 +38,8 @@ int main(int argc, char **argv)
         return lc_cli_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "falloff"))
         return lc_cli_falloff(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info or falloff\n%s", cmd, usage);
+    if (!strcmp(cmd, "convert"))
+        return lc_cli_convert(argc - 1, argv + 1);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff or convert\n%s", cmd, usage);
     return 2;
 }

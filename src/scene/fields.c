@@ -1,0 +1,283 @@
+/* The key tables of a scene file (fields.h), shared by the loader and the scene writer. */
+#include "scene/fields.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "scene/scene.h"
+
+/* Enum fields are read and written through an int. */
+_Static_assert(sizeof(lc_pixel_filter) == sizeof(int) && sizeof(lc_color_management) == sizeof(int) &&
+                   sizeof(lc_camera_type) == sizeof(int) && sizeof(lc_sensor_fit) == sizeof(int) &&
+                   sizeof(lc_diffuse_shader) == sizeof(int) &&
+                   sizeof(lc_specular_shader) == sizeof(int) && sizeof(lc_lamp_type) == sizeof(int) &&
+                   sizeof(lc_falloff) == sizeof(int) && sizeof(lc_shadow_method) == sizeof(int) &&
+                   sizeof(lc_shadow_sampling) == sizeof(int),
+               "enum fields are int-sized");
+
+#define ANY {-HUGE_VAL, HUGE_VAL, false, false}
+#define NONNEG {0.0, HUGE_VAL, false, false}
+#define POS {0.0, HUGE_VAL, true, false}
+#define CLOSED(lo, hi) {lo, hi, false, false}
+
+#define OWN(key, m) {key, LC_FIELD_OTHER, LC_FIELD_OWN, m, 0, ANY, 0, 0, NULL, NULL}
+#define FLOAT(key, m, type, member, range) \
+    {key, LC_FIELD_FLOAT, 0, m, offsetof(type, member), range, 0, 0, NULL, NULL}
+#define FLOAT3(key, m, type, member, range, flags) \
+    {key, LC_FIELD_FLOAT3, flags, m, offsetof(type, member), range, 0, 0, NULL, NULL}
+#define INT(key, m, type, member, lo, hi, flags) \
+    {key, LC_FIELD_INT, flags, m, offsetof(type, member), ANY, lo, hi, NULL, NULL}
+#define BOOL(key, m, type, member) \
+    {key, LC_FIELD_BOOL, 0, m, offsetof(type, member), ANY, 0, 0, NULL, NULL}
+#define ENUM(key, m, type, member, names, values) \
+    {key, LC_FIELD_ENUM, 0, m, offsetof(type, member), ANY, 0, 0, names, values}
+#define END {NULL, LC_FIELD_OTHER, 0, 0, 0, ANY, 0, 0, NULL, NULL}
+#define ALL (~0u)
+
+static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
+                                           "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
+static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
+static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
+static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
+static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
+                                                   "FRESNEL", NULL};
+static const char *const specular_shader_names[] = {"COOKTORR", "PHONG", "BLINN", "TOON",
+                                                    "WARDISO", NULL};
+const char *const lc_object_type_names[] = {"MESH", "LAMP", NULL};
+const char *const lc_primitive_names[] = {"PLANE", "CUBE", "UV_SPHERE", "ICO_SPHERE",
+                                          "CYLINDER", "GRID", NULL};
+static const char *const falloff_names[] = {
+    "CONSTANT", "INVERSE_LINEAR", "INVERSE_SQUARE", "CUSTOM_CURVE",
+    "LINEAR_QUADRATIC_WEIGHTED", "INVERSE_COEFFICIENTS", NULL};
+const char *const lc_falloff_names_249[] = {
+    "CONSTANT", "INVERSE_LINEAR", "INVERSE_SQUARE", "CUSTOM_CURVE",
+    "LINEAR_QUADRATIC_WEIGHTED", NULL};
+const char *const lc_handle_names[] = {"AUTO", "VECTOR", "AUTO_CLAMPED", NULL};
+const char *const lc_handle_names_249[] = {"AUTO", "VECTOR", NULL};
+const char *const lc_extend_names[] = {"EXTRAPOLATED", "HORIZONTAL", NULL};
+static const char *const lamp_type_names[] = {"POINT", NULL};
+static const char *const shadow_method_names[] = {"NOSHADOW", "RAY_SHADOW", NULL};
+static const char *const sample_method_names[] = {"ADAPTIVE_QMC", "CONSTANT_QMC", NULL};
+static const int sample_method_values[] = {LC_SHADOW_ADAPTIVE_QMC, LC_SHADOW_CONSTANT_QMC};
+static const int shadow_method_values[] = {LC_SHADOW_NONE, LC_SHADOW_RAY};
+
+const lc_field lc_top_fields[] = {
+    OWN("format", ALL), OWN("compat", ALL), OWN("render", ALL), OWN("world", ALL),
+    OWN("camera", ALL), OWN("materials", ALL), OWN("objects", ALL), END};
+
+#define R lc_render_settings
+const lc_field lc_render_fields[] = {
+    INT("resolution_x", ALL, R, resolution_x, 1, 65536, 0),
+    INT("resolution_y", ALL, R, resolution_y, 1, 65536, 0),
+    INT("resolution_percentage", ALL, R, resolution_percentage, 1, 100, 0),
+    BOOL("use_antialiasing", ALL, R, use_antialiasing),
+    /* one of 5, 8, 11, 16: load.c reads it */
+    INT("antialiasing_samples", ALL, R, antialiasing_samples, 5, 16, LC_FIELD_OWN_READ),
+    ENUM("pixel_filter_type", ALL, R, pixel_filter_type, filter_names, NULL),
+    FLOAT("filter_size", ALL, R, filter_size, CLOSED(0.5, 1.5)),
+    BOOL("use_shadows", ALL, R, use_shadows),
+    BOOL("use_raytrace", ALL, R, use_raytrace),
+    {"layers", LC_FIELD_LAYERS, 0, ALL, offsetof(R, layers), ANY, 0, 0, NULL, NULL},
+    ENUM("color_management", ALL, R, color_management, color_management_names, NULL),
+    FLOAT("dither_intensity", ALL, R, dither_intensity, CLOSED(0, 2)),
+    {"seed", LC_FIELD_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
+    INT("threads", ALL, R, threads, 0, 2147483647LL, 0),
+    END};
+#undef R
+
+const lc_field lc_world_fields[] = {
+    FLOAT3("horizon_color", ALL, lc_world, horizon_color, NONNEG, 0),
+    FLOAT3("zenith_color", ALL, lc_world, zenith_color, NONNEG, 0),
+    BOOL("use_sky_blend", ALL, lc_world, use_sky_blend),
+    FLOAT3("ambient_color", ALL, lc_world, ambient_color, NONNEG, 0),
+    END};
+
+#define C lc_scene_camera
+const lc_field lc_camera_fields[] = {
+    ENUM("type", ALL, C, type, camera_type_names, NULL),
+    FLOAT("lens", ALL, C, lens, CLOSED(1, 5000)),
+    FLOAT("sensor_width", ALL, C, sensor_width, POS),
+    FLOAT("sensor_height", ALL, C, sensor_height, POS),
+    ENUM("sensor_fit", ALL, C, sensor_fit, sensor_fit_names, NULL),
+    FLOAT("ortho_scale", ALL, C, ortho_scale, POS),
+    FLOAT("shift_x", ALL, C, shift_x, ANY),
+    FLOAT("shift_y", ALL, C, shift_y, ANY),
+    FLOAT("clip_start", ALL, C, clip_start, POS),
+    FLOAT("clip_end", ALL, C, clip_end, POS),
+    FLOAT3("location", ALL, C, location, ANY, 0),
+    /* not written when look_at replaces it */
+    FLOAT3("rotation_euler", ALL, C, rotation_euler, ANY, LC_FIELD_OWN_WRITE),
+    OWN("look_at", ALL),
+    END};
+#undef C
+
+#define M lc_material
+const lc_field lc_material_fields[] = {
+    OWN("name", ALL),
+    FLOAT3("diffuse_color", ALL, M, diffuse_color, NONNEG, 0),
+    FLOAT("diffuse_intensity", ALL, M, diffuse_intensity, CLOSED(0, 1)),
+    ENUM("diffuse_shader", ALL, M, diffuse_shader, diffuse_shader_names, NULL),
+    FLOAT("roughness", ALL, M, roughness, CLOSED(0, 3.14)),
+    FLOAT("diffuse_toon_size", ALL, M, diffuse_toon_size, CLOSED(0, 3.14)),
+    FLOAT("diffuse_toon_smooth", ALL, M, diffuse_toon_smooth, CLOSED(0, 1)),
+    FLOAT("darkness", ALL, M, darkness, CLOSED(0, 2)),
+    FLOAT("diffuse_fresnel", ALL, M, diffuse_fresnel, CLOSED(0, 5)),
+    FLOAT("diffuse_fresnel_factor", ALL, M, diffuse_fresnel_factor, CLOSED(0, 5)),
+    FLOAT3("specular_color", ALL, M, specular_color, NONNEG, 0),
+    FLOAT("specular_intensity", ALL, M, specular_intensity, CLOSED(0, 2)),
+    INT("specular_hardness", ALL, M, specular_hardness, 1, 511, 0),
+    ENUM("specular_shader", ALL, M, specular_shader, specular_shader_names, NULL),
+    FLOAT("specular_ior", ALL, M, specular_ior, CLOSED(1, 10)),
+    FLOAT("specular_toon_size", ALL, M, specular_toon_size, CLOSED(0, 1.53)),
+    FLOAT("specular_toon_smooth", ALL, M, specular_toon_smooth, CLOSED(0, 1)),
+    FLOAT("specular_slope", ALL, M, specular_slope, CLOSED(0, 0.4)),
+    FLOAT("ambient", ALL, M, ambient, CLOSED(0, 1)),
+    FLOAT("emit", ALL, M, emit, NONNEG),
+    BOOL("use_shadeless", ALL, M, use_shadeless),
+    BOOL("use_shadows", ALL, M, use_shadows),
+    BOOL("use_cast_shadows", ALL, M, use_cast_shadows),
+    BOOL("use_ray_shadow_bias", ALL, M, use_ray_shadow_bias),
+    BOOL("use_full_oversampling", ALL, M, use_full_oversampling),
+    END};
+#undef M
+
+#define O lc_object
+#define MESH (1u << LC_OBJECT_MESH)
+#define LAMP (1u << LC_OBJECT_LAMP)
+const lc_field lc_object_fields[] = {
+    OWN("name", ALL),
+    OWN("type", ALL),
+    FLOAT3("location", ALL, O, location, ANY, 0),
+    FLOAT3("rotation_euler", ALL, O, rotation_euler, ANY, LC_FIELD_OWN_WRITE),
+    /* no component 0: load.c checks */
+    FLOAT3("scale", ALL, O, scale, ANY, 0),
+    OWN("look_at", ALL),
+    {"layers", LC_FIELD_LAYERS, 0, ALL, offsetof(O, layers), ANY, 0, 0, NULL, NULL},
+    OWN("material", MESH),
+    {"use_smooth", LC_FIELD_BOOL, 0, MESH, offsetof(O, use_smooth), ANY, 0, 0, NULL, NULL},
+    OWN("mesh", MESH),
+    OWN("lamp", LAMP),
+    END};
+#undef O
+
+/* One order that is each primitive's own order (scene-format.md, the primitive table). */
+#define P lc_primitive
+#define PT(t) (1u << LC_PRIMITIVE_##t)
+const lc_field lc_primitive_fields[] = {
+    OWN("primitive", ALL),
+    INT("segments", PT(UV_SPHERE), P, segments, 3, 100000, 0),
+    INT("ring_count", PT(UV_SPHERE), P, ring_count, 3, 100000, 0),
+    INT("subdivisions", PT(ICO_SPHERE), P, subdivisions, 1, 10, 0),
+    FLOAT("size", PT(UV_SPHERE) | PT(ICO_SPHERE), P, size, POS),
+    INT("vertices", PT(CYLINDER), P, vertices, 3, 10000000, 0),
+    INT("x_subdivisions", PT(GRID), P, x_subdivisions, 2, 10000000, 0),
+    INT("y_subdivisions", PT(GRID), P, y_subdivisions, 2, 10000000, 0),
+    FLOAT("radius", PT(PLANE) | PT(CUBE) | PT(CYLINDER) | PT(GRID), P, radius, POS),
+    FLOAT("depth", PT(CYLINDER), P, depth, POS),
+    END};
+#undef P
+
+#define L lc_lamp
+const lc_field lc_lamp_fields[] = {
+    ENUM("type", ALL, L, type, lamp_type_names, NULL),
+    FLOAT3("color", ALL, L, color, NONNEG, 0),
+    FLOAT("energy", ALL, L, energy, NONNEG),
+    FLOAT("distance", ALL, L, distance, POS),
+    /* INVERSE_COEFFICIENTS needs compat 2.79: lamp_keys.c checks */
+    ENUM("falloff_type", ALL, L, falloff_type, falloff_names, NULL),
+    FLOAT("linear_attenuation", ALL, L, linear_attenuation, CLOSED(0, 1)),
+    FLOAT("quadratic_attenuation", ALL, L, quadratic_attenuation, CLOSED(0, 1)),
+    FLOAT("constant_coefficient", ALL, L, constant_coefficient, NONNEG),
+    FLOAT("linear_coefficient", ALL, L, linear_coefficient, NONNEG),
+    FLOAT("quadratic_coefficient", ALL, L, quadratic_coefficient, NONNEG),
+    OWN("falloff_curve", ALL),
+    BOOL("use_sphere", ALL, L, use_sphere),
+    BOOL("use_negative", ALL, L, use_negative),
+    BOOL("use_own_layer", ALL, L, use_own_layer),
+    BOOL("use_diffuse", ALL, L, use_diffuse),
+    BOOL("use_specular", ALL, L, use_specular),
+    ENUM("shadow_method", ALL, L, shadow_method, shadow_method_names, shadow_method_values),
+    ENUM("shadow_ray_sample_method", ALL, L, shadow_ray_sample_method, sample_method_names,
+         sample_method_values),
+    INT("shadow_ray_samples", ALL, L, shadow_ray_samples, 1, 16, 0),
+    FLOAT("shadow_soft_size", ALL, L, shadow_soft_size, CLOSED(0, 100)),
+    FLOAT("shadow_adaptive_threshold", ALL, L, shadow_adaptive_threshold, CLOSED(0, 1)),
+    BOOL("use_only_shadow", ALL, L, use_only_shadow),
+    BOOL("use_shadow_layer", ALL, L, use_shadow_layer),
+    FLOAT3("shadow_color", ALL, L, shadow_color, NONNEG, 0),
+    END};
+#undef L
+
+const lc_field lc_curve_fields[] = {OWN("points", ALL), OWN("handle_types", ALL),
+                                    OWN("extend", ALL), OWN("use_clip", ALL), END};
+
+const char *const lc_inline_mesh_keys[] = {"vertices", "faces", NULL};
+const char *const lc_file_mesh_keys[] = {"file", NULL};
+const char *const lc_any_mesh_keys[] = {"primitive", "vertices", "faces", "file", NULL};
+
+void lc_field_names(const lc_field *fields, unsigned mask, const char **names)
+{
+    int n = 0;
+    for (const lc_field *f = fields; f->name && n < LC_FIELDS_MAX; f++)
+        if (f->mask & mask)
+            names[n++] = f->name;
+    names[n] = NULL;
+}
+
+bool lc_check_fields(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                     const lc_field *fields, unsigned mask)
+{
+    const char *names[LC_FIELDS_MAX + 1];
+    lc_field_names(fields, mask, names);
+    return lc_check_keys(c, map, path, names);
+}
+
+bool lc_get_fields(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                   const lc_field *fields, unsigned mask, void *base)
+{
+    char *b = base;
+    for (const lc_field *f = fields; f->name; f++) {
+        if (!(f->mask & mask) || (f->flags & LC_FIELD_OWN_READ))
+            continue;
+        void *at = b + f->offset;
+        bool ok = true;
+        switch (f->kind) {
+        case LC_FIELD_FLOAT:
+            ok = lc_get_float(c, map, path, f->name, f->range, at);
+            break;
+        case LC_FIELD_FLOAT3:
+            ok = lc_get_floats(c, map, path, f->name, 3, f->range, at);
+            break;
+        case LC_FIELD_INT:
+            ok = lc_get_int(c, map, path, f->name, f->lo, f->hi, at);
+            break;
+        case LC_FIELD_UINT32: {
+            const lc_yaml_node *v = lc_yaml_get(map, f->name);
+            long long x;
+            char p[LC_DIAG_PATH_MAX];
+            lc_path_key(p, path, f->name);
+            if (v && (ok = lc_read_int(c, v, p, f->lo, f->hi, &x)))
+                *(uint32_t *)at = (uint32_t)x;
+            break;
+        }
+        case LC_FIELD_BOOL:
+            ok = lc_get_bool(c, map, path, f->name, at);
+            break;
+        case LC_FIELD_ENUM: {
+            int i = -1;
+            ok = lc_get_enum(c, map, path, f->name, f->names, &i);
+            if (ok && i >= 0)
+                *(int *)at = f->values ? f->values[i] : i;
+            break;
+        }
+        case LC_FIELD_LAYERS:
+            ok = lc_get_layers(c, map, path, f->name, at);
+            break;
+        case LC_FIELD_OTHER:
+            break;
+        }
+        if (!ok)
+            return false;
+    }
+    return true;
+}
