@@ -192,41 +192,6 @@ static void integer(emitter *e, long long v)
     number(e, t);
 }
 
-/* The shortest %.Ng text that reads back (as the loader reads: strtod, then to float) to the
- * same bits; %.9g always does for a finite float. -0 stays "-0". */
-static void format_float(float v, char out[32])
-{
-    /* Whole numbers as integers (100, not 1e+02): exact below 2^24. */
-    if (v == (float)(long)v && fabsf(v) < 16777216.0f) {
-        snprintf(out, 32, "%.0f", (double)v);
-        return;
-    }
-    for (int digits = 1; digits <= 9; digits++) {
-        snprintf(out, 32, "%.*g", digits, (double)v);
-        float back = (float)strtod(out, NULL);
-        if (!memcmp(&back, &v, sizeof v))
-            return;
-    }
-    snprintf(out, 32, "%.9g", (double)v);
-}
-
-static void real(emitter *e, float v)
-{
-    char t[32];
-    format_float(v, t);
-    number(e, t);
-}
-
-static void reals(emitter *e, const float *v, int n)
-{
-    begin(e, false, true);
-    for (int i = 0; i < n; i++)
-        real(e, v[i]);
-    end(e);
-}
-
-/* ---- the sections ---- */
-
 typedef struct writer {
     emitter e;
     const lc_scene *scene;
@@ -234,6 +199,55 @@ typedef struct writer {
     lc_diag *diag;
     lc_status status;
 } writer;
+
+/* The shortest %.Ng text that the loader itself (lc_read_float, with the key's range) reads
+ * back to the same bits. Usually %.9g or fewer digits; a value next to a range end may need
+ * more (FLT_MAX: %.9g gives 3.40282347e+38, which is above FLT_MAX as a double and rejected,
+ * %.10g 3.402823466e+38 is not). -0 stays "-0"; whole numbers below 2^24 are integers. */
+static bool format_float(float v, lc_range range, char out[40])
+{
+    lc_load_ctx c = {NULL, "", LC_COMPAT_249, LC_OK};
+    lc_yaml_node n = {.kind = LC_YAML_SCALAR, .text = out, .plain = true};
+    for (int digits = 0; digits <= 17; digits++) {
+        if (digits == 0) {
+            if (!(v == (float)(long)v && fabsf(v) < 16777216.0f))
+                continue;
+            snprintf(out, 40, "%.0f", (double)v);
+        } else {
+            snprintf(out, 40, "%.*g", digits, (double)v);
+        }
+        n.length = strlen(out);
+        float back;
+        c.status = LC_OK;
+        if (lc_read_float(&c, &n, "", range, &back) && !memcmp(&back, &v, sizeof v))
+            return true;
+    }
+    return false;
+}
+
+static void real_in(writer *w, float v, lc_range range)
+{
+    char t[40];
+    if (!format_float(v, range, t) && w->status == LC_OK)
+        w->status = lc_diag_set(w->diag, LC_ERROR_INTERNAL, w->scene->file, 0, 0, "",
+                                "cannot write %.9g so that it reads back", (double)v);
+    number(&w->e, t);
+}
+
+static void reals_in(writer *w, const float *v, int n, lc_range range)
+{
+    begin(&w->e, false, true);
+    for (int i = 0; i < n; i++)
+        real_in(w, v[i], range);
+    end(&w->e);
+}
+
+static void reals(writer *w, const float *v, int n)
+{
+    reals_in(w, v, n, LC_RANGE_ANY);
+}
+
+/* ---- the sections ---- */
 
 typedef bool (*own_writer)(writer *w, const lc_field *f, const void *base);
 
@@ -254,10 +268,10 @@ static void write_fields(writer *w, const lc_field *fields, unsigned mask, const
         key(e, f->name);
         switch (f->kind) {
         case LC_FIELD_FLOAT:
-            real(e, *(const float *)at);
+            real_in(w, *(const float *)at, f->range);
             break;
         case LC_FIELD_FLOAT3:
-            reals(e, (const float *)at, 3);
+            reals_in(w, (const float *)at, 3, f->range);
             break;
         case LC_FIELD_INT:
             integer(e, *(const int *)at);
@@ -308,12 +322,12 @@ static bool own_camera(writer *w, const lc_field *f, const void *base)
     const lc_scene_camera *cam = base;
     if (!strcmp(f->name, "rotation_euler")) {
         if (!cam->has_look_at)
-            key(&w->e, f->name), reals(&w->e, cam->rotation_euler, 3);
+            key(&w->e, f->name), reals(w, cam->rotation_euler, 3);
         return true;
     }
     if (!strcmp(f->name, "look_at")) {
         if (cam->has_look_at)
-            key(&w->e, f->name), reals(&w->e, cam->look_at, 3);
+            key(&w->e, f->name), reals(w, cam->look_at, 3);
         return true;
     }
     return unknown_own(w, f);
@@ -339,7 +353,7 @@ static bool own_curve(writer *w, const lc_field *f, const void *base)
         begin(e, false, true);
         for (int i = 0; i < curve->count; i++) {
             float xy[2] = {curve->points[i].x, curve->points[i].y};
-            reals(e, xy, 2);
+            reals(w, xy, 2);
         }
         end(e);
     } else if (!strcmp(f->name, "handle_types")) {
@@ -419,7 +433,7 @@ static void write_mesh(writer *w, const lc_object *o)
         key(e, lc_inline_mesh_keys[0]);
         begin(e, false, false);
         for (uint32_t i = 0; i < m->vertex_count; i++)
-            reals(e, &m->positions[3 * (size_t)i], 3);
+            reals(w, &m->positions[3 * (size_t)i], 3);
         end(e);
         key(e, lc_inline_mesh_keys[1]);
         begin(e, false, false);
@@ -462,10 +476,10 @@ static bool own_object(writer *w, const lc_field *f, const void *base)
         key(e, f->name), word(e, lc_object_type_names[o->type]);
     } else if (!strcmp(f->name, "rotation_euler")) {
         if (!o->has_look_at)
-            key(e, f->name), reals(e, o->rotation_euler, 3);
+            key(e, f->name), reals(w, o->rotation_euler, 3);
     } else if (!strcmp(f->name, "look_at")) {
         if (o->has_look_at)
-            key(e, f->name), reals(e, o->look_at, 3);
+            key(e, f->name), reals(w, o->look_at, 3);
     } else if (!strcmp(f->name, "material")) {
         if (o->material >= 0)
             key(e, f->name), string(e, w->scene->material_names[o->material]);
