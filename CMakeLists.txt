@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
 project(lucerna VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -6,6 +7,8 @@ set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 set(CMAKE_C_VISIBILITY_PRESET hidden)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The layers also go into the shared liblucerna.so (cmake/install.cmake).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
@@ -23,6 +26,8 @@ if(LC_LTO AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   check_ipo_supported(RESULT LC_IPO_OK OUTPUT LC_IPO_MSG LANGUAGES C)
   if(LC_IPO_OK)
     set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    # Real code beside the LTO bytecode, so the installed liblucerna.a links without LTO too.
+    add_compile_options($<$<C_COMPILER_ID:GNU>:-ffat-lto-objects>)
   endif()
 endif()
 # No code reads errno after a libm call or the floating-point exception flags. Without these
@@ -106,6 +111,9 @@ target_link_libraries(lucerna_cli PRIVATE lucerna ${CMAKE_DL_LIBS})
 # cairo's headers only: cairo_dl.c opens the library when a plot is drawn.
 target_include_directories(lucerna_cli SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_compile_definitions(lucerna_cli PRIVATE LC_CAIRO_SONAME="${LC_CAIRO_SONAME}")
+
+# liblucerna.so / liblucerna.a, headers, pkg-config and CMake packages, man pages, completion.
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Thin wrapper around CMake. `make` builds into build/, `make test` runs every test,
 # `make asan` builds into build-asan/ with ASan + UBSan and runs the whole suite there.
 JOBS ?= $(shell nproc)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The benchmark's raw-Embree limit (bench/README in docs/performance.md). Built only with
 # -DLC_BENCH=ON; it reaches into the renderer's internal state, so it links the layers.
 find_package(embree 3 REQUIRED)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The shadow-ray limit: Lucerna's own shadow rays for one frame, traced through raw Embree with
  * no shading, no sampling and no estimator — what the hardware and Embree can do on exactly
  * those rays.

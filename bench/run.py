@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Lucerna's benchmark (docs/performance.md): fixed scenes through Lucerna, POV-Ray 3.7 and the
 raw-Embree limit (bench/embree_limit), one JSON line per case and a table of ratios measured in
 this same run.

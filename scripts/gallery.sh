@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Renders the figures of the manual's Lamp page from the scenes in examples/ and lays them out
 # as labelled contact sheets in docs/gallery/ (see docs/gallery.md). Each figure is a variant
 # of one scene file made with --set, rendered into a scratch folder, then joined with

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages Lucerna needs to build and test, if any is missing.
 # As root it runs apt-get; otherwise it prints the exact command to run.
 set -eu

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # lc_test(NAME SOURCE LABEL LIBS...): one executable per test file, registered with CTest.
 function(lc_test name source label)
   add_executable(test_${name} ${source})

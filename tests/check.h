@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A minimal test harness: CHECK* macros count failures; a test file's main returns
  * lc_check_finish(), which prints "N passed, N failed" and is nonzero on any failure. */
 #ifndef LC_TESTS_CHECK_H

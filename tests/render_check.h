@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Helpers shared by the render tests: load a scene from text and render it, counting a
  * failure (with its diagnostic on stderr) instead of stopping. Include after check.h. */
 #ifndef LC_TESTS_RENDER_CHECK_H

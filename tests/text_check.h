@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Text builders shared by the pathological-input tests. */
 #ifndef LC_TESTS_TEXT_CHECK_H
 #define LC_TESTS_TEXT_CHECK_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Render a scene file to a PNG with the Lucerna library: the README's ten lines. */
 #include <stdio.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — the Blender Internal point lamp model.
  *
  * Pure functions over plain value structs: no allocation, no global state, safe to call
@@ -11,6 +12,12 @@
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* Everything this header declares is the library's exported API (-fvisibility=hidden
+ * hides the rest; tests/abi/lucerna.symbols lists what is exported). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
 #endif
 
 /* Which Blender release's defaults and quirks to reproduce. */
@@ -122,6 +129,10 @@ float lc_lamp_signed_energy(const lc_lamp *lamp);
 
 /* The lamp colour as BI's shading uses it: signed energy × colour (lar->r, g, b). */
 void lc_lamp_shading_color(const lc_lamp *lamp, float out_rgb[3]);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

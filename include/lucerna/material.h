@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — BI materials (scene-format.md §6). Plain value struct. */
 #ifndef LUCERNA_MATERIAL_H
 #define LUCERNA_MATERIAL_H
@@ -8,6 +9,12 @@
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* Everything this header declares is the library's exported API (-fvisibility=hidden
+ * hides the rest; tests/abi/lucerna.symbols lists what is exported). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
 #endif
 
 /* Values are Blender's DNA `diff_shader` / `spec_shader`. */
@@ -53,6 +60,10 @@ typedef struct lc_material {
 
 /* A new material of that release (2.49 init_material, 2.79 BKE_material_init). */
 void lc_material_init(lc_material *material, lc_compat compat);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — rendering a loaded scene to a float image, and writing it.
  *
  * lc_render traces the scene with all cores through a tile queue. The image is a pure
@@ -15,6 +16,12 @@
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* Everything this header declares is the library's exported API (-fvisibility=hidden
+ * hides the rest; tests/abi/lucerna.symbols lists what is exported). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
 #endif
 
 /* A float RGBA image, row 0 at the top (the same struct as the writers use). */
@@ -90,6 +97,10 @@ int lc_render_image_width(const lc_image *image);
 int lc_render_image_height(const lc_image *image);
 const float *lc_render_image_pixels(const lc_image *image); /* 4 floats a pixel, RGBA */
 void lc_render_image_destroy(lc_image *image);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

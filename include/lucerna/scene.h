@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — scenes: loading, --set overrides and validation (scene-format.md §1–§7).
  *
  * A scene is loaded from YAML or JSON, the --set overrides are grafted onto the parsed
@@ -23,6 +24,12 @@
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* Everything this header declares is the library's exported API (-fvisibility=hidden
+ * hides the rest; tests/abi/lucerna.symbols lists what is exported). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
 #endif
 
 typedef struct lc_scene lc_scene;
@@ -80,6 +87,10 @@ lc_status lc_compat_parse(const char *text, lc_compat *out);
  * failure *lamp is unchanged. */
 lc_status lc_lamp_apply_sets(lc_lamp *lamp, lc_compat compat, const char *const *sets,
                              int set_count, lc_diag *diag);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — status codes and diagnostics.
  *
  * Every fallible call returns an lc_status. Calls that can explain a failure also take a
@@ -8,6 +9,12 @@
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* Everything this header declares is the library's exported API (-fvisibility=hidden
+ * hides the rest; tests/abi/lucerna.symbols lists what is exported). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
 #endif
 
 typedef enum lc_status {
@@ -42,6 +49,10 @@ char *lc_diag_format(const lc_diag *diag, char *buf, unsigned long size);
 
 /* A short English name of a status code ("invalid input", …). Never NULL. */
 const char *lc_status_string(lc_status status);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

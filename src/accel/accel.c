@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "accel/accel.h"
 
 #include <embree3/rtcore.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The ray accelerator: an Embree 3 BVH over world-space meshes, built once and then
  * read-only. Nothing outside src/accel sees Embree; this header is plain C.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Allocations of big arrays (images, mesh arrays): from 2 MiB up they are aligned to 2 MiB
  * and offered to the kernel as transparent huge pages (Linux, where the system allows them
  * on request), so touching them costs one page fault per 2 MiB instead of one per 4 KiB.

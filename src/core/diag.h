@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Internal helpers for filling an lc_diag. */
 #ifndef LC_CORE_DIAG_H
 #define LC_CORE_DIAG_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A batch of up to 16 rays as a structure of arrays: row i of each array is ray i. The rows
  * are in the order and alignment of Embree's RTCRay16 (org, then dir, then tfar), so the
  * accelerator copies whole rows into its packet; the shadow estimator writes them in

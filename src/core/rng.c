@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Counter-based hash RNG; the construction is described in rng.h. */
 #include "core/rng.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Counter-based random numbers: every value is a pure function of (seed, pixel, sample, lamp,
  * dimension), so 1 or N threads, a full frame or a region, give the same bits. There is no
  * generator state to share or advance.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Small vector and matrix math, all inline. Single precision, as BI computed. */
 #ifndef LC_CORE_VEC_H
 #define LC_CORE_VEC_H

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ASSIMP REQUIRED assimp)
 lc_soname(LC_ASSIMP_SONAME "assimp" "${ASSIMP_LINK_LIBRARIES}")

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "geom/import.h"
 
 #include <assimp/cimport.h>
@@ -385,6 +386,7 @@ static lc_status import_here(const char *path, lc_mesh *out, lc_diag *diag)
     if (pre != LC_OK)
         return pre;
     assimp_api ai;
+    memset(&ai, 0, sizeof ai); /* GCC -O3 cannot see assimp_open fill it on LC_OK */
     lc_status loaded = assimp_open(&ai, path, diag);
     if (loaded != LC_OK)
         return loaded;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Mesh files through assimp: OBJ, PLY, STL, glTF/GLB, FBX and whatever else assimp reads. */
 #ifndef LC_GEOM_IMPORT_H
 #define LC_GEOM_IMPORT_H

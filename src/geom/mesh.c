@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "geom/mesh.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A triangle/quad mesh in world space, ready for the accelerator and for shading.
  * Owned by whoever created it; free with lc_mesh_free.
  *

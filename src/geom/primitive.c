@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "geom/primitive.h"
 
 #include <math.h>

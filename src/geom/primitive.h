@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Blender 2.79's mesh primitives (`bpy.ops.mesh.primitive_*_add`, bmesh `bmo_create_*`),
  * centred on the origin, in object space. Pure functions; thread safe. */
 #ifndef LC_GEOM_PRIMITIVE_H

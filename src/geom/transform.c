@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "geom/transform.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Object transforms: Blender's XYZ Euler rotation, T·R·S, look_at, affine inverse and the
  * normal matrix. All functions are pure (thread safe) and work on lc_mat4 (column-major,
  * m[col][row], points transform as m·(x, y, z, 1)). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Float RGBA images and their files: PNG (8/16-bit), OpenEXR (32-bit float), PFM.
  *
  * Writers write to a temporary file ".<name>.XXXXXX" in the target's folder and rename it over

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Blender's CurveMapping with one curve, as the lamp's Custom Curve falloff uses it
  * (bi-lamp-model.md §5). Matches `curvemap_make_table`, `calchandle_curvemap`,
  * `correct_bezpart`, `forward_diff_bezier`, `curvemap_calc_extend`, `curvemap_evaluateF` and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The BI point lamp: defaults and the distance factor of lamp_get_visibility.
  * Single precision throughout, as BI computed (bi-lamp-model.md §1, §2, §6). */
 #include "lucerna/lamp.h"

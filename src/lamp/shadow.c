@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lamp/shadow.h"
 
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's ray-traced shadow estimator for a point lamp (rayshade.c ray_shadow_qmc, 2.79 at
  * depth 0; 2.49 differs only in the ortho basis), with occlusion delegated to a callback so
  * the estimator can run without a renderer: the renderer passes Embree, tests pass fakes.

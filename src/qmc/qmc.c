@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's QMC shadow sampling (rayshade.c: hammersley_create, halton_sample, QMC_initPixel,
  * QMC_getSample, QMC_sampleDisc) and the disc basis (ortho_basis_v3v3_v3, VecOrthoBasisf).
  * The float/double mix of each BI expression is kept so that samples match bit for bit. */

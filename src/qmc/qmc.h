@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The sampling layer of BI's ray-traced soft shadows (rayshade.c, 2.49 and 2.79 identical):
  * Hammersley points with a per-call offset ("Constant QMC"), a randomly started Halton
  * sequence advanced with Keller's incremental step ("Adaptive QMC"), the disc warp of

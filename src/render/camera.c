@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The BI camera (bi-lamp-model.md §8): 2.79 `BKE_camera_params_compute_viewplane`,
  * 2.49 `RE_SetCamera`, and the primary ray of `calc_view_vector`. */
 #include "render/camera.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The BI camera: viewplane, pixel size, primary rays and the inverse projection.
  *
  * Reproduces 2.79 `BKE_camera_params_compute_viewplane` (2.49 `RE_SetCamera`) and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* OSA pattern, centroid quantisation and pixel filters: BI `initrender.c`
  * (`init_render_jit`, `make_sample_tables`, `calc_weight`, the `filt_*` kernels) and the
  * visit order of `ray_shadow_jittered_coords` (bi-lamp-model.md §4, §8). Single precision. */

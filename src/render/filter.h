@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's OSA sub-sample pattern and pixel reconstruction filters (bi-lamp-model.md §8).
  *
  * Reproduces `init_render_jit` (the jitter table as constants), `make_sample_tables` and

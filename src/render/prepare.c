@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Scene → render state: meshes to world space, the accelerator, camera, lamps, OSA. */
 #include "render/prepare.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The render-ready form of a scene: world-space meshes in one ray accelerator, the BI camera,
  * the lamps prepared for shading, the OSA pattern and filter table. Built once per render,
  * then read-only (shared by all render threads). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The tile renderer: camera rays, BI's once-per-face-per-pixel OSA shading, the pixel filter
  * splat and the sky, over a tile queue shared by all threads.
  *

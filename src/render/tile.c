@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shading one tile (see tile.h). BI's per-pixel flow (bi-lamp-model.md §8): the samples of a
  * pixel are traced, grouped by the BI triangle they hit, and each group is shaded once at
  * the centLut-quantised centroid of its samples (every sample with Full OSA), on the plane of

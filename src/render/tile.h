@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* One tile: its source pixels (with a one-pixel ring when filtering), shaded and splatted
  * into a tile-local buffer, then the sky, then copied into the output image. */
 #ifndef LC_RENDER_TILE_H

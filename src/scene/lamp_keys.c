@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The `lamp` mapping of a LAMP object (scene-format.md §7), shared by the scene loader and
  * lc_lamp_apply_sets. */
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The scene loader: YAML tree → --set grafts → validation into struct lc_scene
  * (scene-format.md §1–§7). */
 #include <errno.h>
@@ -708,6 +709,7 @@ void lc_scene_destroy(lc_scene *s)
     free(s->objects);
     free(s->file);
     free(s->folder);
+    lc_scene_free_source(s);
     free(s);
 }
 
@@ -796,6 +798,10 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
     if (st == LC_OK) {
         lc_load_ctx c = {diag, name, LC_COMPAT_249, LC_OK};
         st = build(&c, root, name, out);
+    }
+    if (st == LC_OK && (st = lc_scene_keep_source(*out, data, size, sets, set_count, diag)) != LC_OK) {
+        lc_scene_destroy(*out);
+        *out = NULL;
     }
     lc_yaml_free(root);
     free(names);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The owning scene model the renderer reads (scene-format.md §3–§7): plain structs, filled
  * with defaults of the scene's compat and validated by the loader. Lengths in Blender units,
  * angles in radians, colours linear. */
@@ -130,6 +131,18 @@ struct lc_scene {
     lc_material default_material;   /* for meshes without a material */
     int object_count;
     lc_object *objects;
+    /* The text and the --set options the scene was built from (src/scene/edit.c rebuilds it
+     * with one more for lc_scene_set_*); source is NULL for a scene not loaded from text. */
+    char *source;
+    size_t source_size;
+    char **sets;
+    int set_count;
 };
+
+/* Keeps a copy of the text and sets a scene was built from in it (edit.c); LC_ERROR_NOMEM. */
+lc_status lc_scene_keep_source(lc_scene *scene, const char *data, size_t size,
+                               const char *const *sets, int set_count, lc_diag *diag);
+/* Frees what lc_scene_keep_source kept. */
+void lc_scene_free_source(lc_scene *scene);
 
 #endif

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* --set KEY=VALUE (scene-format.md §8): the value is parsed as its own YAML text and grafted
  * onto the scene tree before validation, so one validator checks everything and the
  * grafted nodes cite "--set:N" and the line:column inside VALUE (load.c turns that into the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A small owned YAML tree with 1-based source positions, built from libfyaml's event
  * stream. The loader validates this tree rather than libfyaml's document because
  * libfyaml 0.7 exposes no marks for collection nodes, and because --set grafts nodes

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "scene/values.h"
 
 #include <errno.h>
@@ -333,7 +334,7 @@ bool lc_read_layers(lc_load_ctx *c, const lc_yaml_node *node, const char *path, 
     uint32_t mask = 0;
     for (size_t i = 0; i < node->count; i++) {
         char p[LC_DIAG_PATH_MAX];
-        long long v;
+        long long v = 0;
         lc_path_index(p, path, i);
         if (!lc_read_int(c, node->items[i], p, 0, 19, &v))
             return false;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Typed reads of lc_yaml_node values with scene-format.md §2 diagnostics. Every reader
  * returns false after recording the first error in the context's diag; a key that is
  * absent leaves the output untouched (it keeps its default). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI material defaults (scene-format.md §6, bi-lamp-model.md §8 "Default material"). */
 #include "lucerna/material.h"
 

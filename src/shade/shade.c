@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's lamp loop for point lamps (matches `shade_lamp_loop` / `shade_one_light`,
  * bi-lamp-model.md §2–§3). Single precision, as BI computed. */
 #include "shade/shade.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's per-lamp shading loop on plain structs (matches `shade_lamp_loop` and
  * `shade_one_light`, bi-lamp-model.md §2–§3) for point lamps without textures, ramps,
  * tangents or ambient occlusion.

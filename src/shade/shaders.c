@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's shaders, reimplemented from the formulas of shadeoutput.c (2.49 = 2.79 apart from
  * float literals); bi-lamp-model.md §3. */
 #include "shade/shaders.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's diffuse and specular shaders (shadeoutput.c), single precision.
  *
  * Vectors are unit vectors in the standard convention: n is the normal turned toward the

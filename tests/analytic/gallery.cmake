@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: MIT
 lc_test(gallery analytic/test_gallery.c analytic lc_render)

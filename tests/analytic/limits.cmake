@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: MIT
 lc_test(limits analytic/test_limits.c analytic lc_render)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The gallery's example scenes say what the manual's Lamp page says. Each scene of examples/
  * is rendered through the library at 160 × 90 without anti-aliasing (one sample at each pixel
  * centre), with the figure's --set overrides. The test traces every pixel's view ray itself

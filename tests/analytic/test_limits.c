@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Resource limits: a scene whose meshes cannot fit in memory is refused before anything is
  * built, with an error that names the object (a quick failure, not an out-of-memory crash). */
 #include <stdio.h>

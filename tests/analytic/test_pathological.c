@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Pathological scenes end to end, through the loader and the renderer: each gives a clear
  * error (status, words, file:line:column) or a correct image (every pixel finite, and the
  * expected result checked against a number worked out here). The loader's own robustness

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* End-to-end renders with a closed form per pixel: an orthographic camera looking straight
  * down at a plane under one or more point lamps, no anti-aliasing (one sample at each pixel
  * centre). The expected values are computed here in double from the formulas of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* End-to-end renders with values worked out by hand (scene-format.md §1–§3, §8;
  * bi-lamp-model.md §1–§3, §8): a lamp at the centre of a diffuse sphere, shadeless cubes at
  * pixels predicted from the viewplane formulas, constant images through every filter, box

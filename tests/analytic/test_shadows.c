@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Ray-traced shadows end to end, against geometry worked out here (bi-lamp-model.md §2 Only
  * Shadow and shadow colour, §4 ray_shadow_qmc; scene-format.md). Most cases look straight down
  * with an orthographic camera at a floor (z = 0) and an opaque square at height SQ_H under

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # lucerna falloff --plot: the plot layout and files (tests/unit/test_plot.c, which also
 # builds tools/lucerna/plot.c) and the command end to end (tests/cli/test_plot.sh).
 lc_test(plot unit/test_plot.c unit lucerna)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # End-to-end tests of the lucerna command line (scene-format.md §2, §8). LC_CLI is the
 # binary. Every expected value is worked out by hand in the comments. Ends with the line
 # "N passed, N failed" and exits nonzero on any failure.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # `lucerna falloff --plot` end to end: the SVG's legend text and curve paths, the PNG's size,
 # the table printed alongside, --variant / several --lamp / --preset, and the command-line
 # errors (exit 2, nothing written) and write errors (exit 1, nothing left). LC_CLI is the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Replays every seed (corpus/) and every past crasher (regressions/) through the fuzz entry
 # points, in the normal and the ASan build, so CI checks them without clang or libFuzzer.
 lc_test(fuzz_regressions fuzz/test_fuzz_regressions.c fuzz lc_scene lc_geom)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz entry points, shared by the libFuzzer targets (built by tests/fuzz/run.sh with clang,
  * LC_FUZZ_MAIN defined) and by the regression replay test_fuzz_regressions.c (any compiler).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz target: mesh import through assimp (lc_mesh_import_file), then lc_mesh_finalize.
  * assimp picks its importer by the file name's extension, so byte 0 chooses it. */
 #include <math.h>

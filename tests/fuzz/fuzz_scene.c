@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz target: arbitrary bytes as a scene file (lc_scene_load_memory). */
 #include <math.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz target: --set overrides. The bytes, split at NUL, are the KEY=VALUE strings, applied
  * to a small valid scene (lc_scene_load_string) and to a default lamp of each compat
  * (lc_lamp_apply_sets). */

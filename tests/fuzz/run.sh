@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets with clang (every library with -fsanitize=fuzzer-no-link,
 # address,undefined) into build-fuzz/ and fuzzes each for SECONDS (default 60), one after
 # another. Exits 1 on any crash, sanitizer report, timeout (> 10 s on one input), leak or

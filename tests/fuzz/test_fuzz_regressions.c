@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Replays the fuzz seeds (tests/fuzz/corpus/KIND/) and past crashers
  * (tests/fuzz/regressions/KIND/) through the fuzz entry points. The entries abort on a
  * broken contract and the ASan build catches memory errors; here the seeds named ok-* must

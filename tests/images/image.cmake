@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: MIT
 lc_test(image images/test_image.c images lc_io)

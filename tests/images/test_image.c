@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Image files: the output transform (FTOCHAR, sRGB OETF, dither), PNG/EXR/PFM round trips,
  * the PFM layout byte by byte, and failed writes that leave nothing behind. */
 #define _XOPEN_SOURCE 700

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The scene loader against scene-format.md §1–§7: values, defaults per compat, one
  * diagnostic per bad scene (line, column and words worked out by hand from the text),
  * --set grafting and lc_lamp_apply_sets. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Pathological inputs: the loader must return (an error or a scene) for anything, never
  * crash, hang or leak (run under ASan with leak detection). Deterministic: a fixed LCG. */
 #include <stdint.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The README's library example builds and renders the example scene (at 25 %: 160 x 90).
 add_executable(api_example ${PROJECT_SOURCE_DIR}/examples/api/render_scene.c)
 target_compile_options(api_example PRIVATE ${LC_WARNINGS})
@@ -7,3 +8,5 @@ add_test(NAME api_example
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(api_example PROPERTIES LABELS unit TIMEOUT 600
   PASS_REGULAR_EXPRESSION "out-api-example.png: 160 x 90")
+# The embedding API (lucerna/api.h), linked against the shared library as a program would be.
+lc_test(api unit/test_api.c unit lucerna_shared)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lucerna/lamp.h"
 #include "lucerna/lamp.h" /* twice: include guards */
 int lc_header_lamp_compiles(void);

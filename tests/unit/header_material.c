@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lucerna/material.h"
 #include "lucerna/material.h" /* twice: include guards */
 int lc_header_material_compiles(void);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lucerna/render.h"
 #include "lucerna/render.h" /* twice: include guards */
 int lc_header_render_compiles(void);

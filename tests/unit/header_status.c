@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lucerna/status.h"
 #include "lucerna/status.h" /* twice: include guards */
 int lc_header_status_compiles(void);

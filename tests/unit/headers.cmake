@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Public headers compile alone, as C11 and as C++.
 file(GLOB LC_HEADER_TUS ${CMAKE_CURRENT_SOURCE_DIR}/unit/header_*.c)
 lc_test(headers unit/test_headers.c unit lc_render)

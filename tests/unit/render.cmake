@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The camera and the OSA/filter tables need core only: compile their sources into the tests
 # directly so that they do not depend on the rest of lc_render.
 lc_test(camera unit/test_camera.c unit lc_core)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The Embree wrapper: hits, BI quad split, shadow rules, packets. Expected values are
  * worked out by hand from the geometry in each case. */
 #include "accel/accel.h"

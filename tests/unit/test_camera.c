@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The BI camera (bi-lamp-model.md §8) against hand-computed projections: at unit focal
  * distance the sensor half-width S/2 maps to the image edge, so x = z·(S/2)/lens lands there. */
 #include "check.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The Custom Curve falloff (Blender's CurveMapping, bi-lamp-model.md §5) against closed
  * forms and against an independent double-precision evaluation of the exact Bézier curve. */
 #include "check.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* OSA pattern, centLut quantisation and the BI pixel filters (bi-lamp-model.md §4, §8), against
  * kernel values worked out by hand and conservation laws of the normalised splat. */
 #include "check.h"

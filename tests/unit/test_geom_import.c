@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Mesh import through assimp from small files written here. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>

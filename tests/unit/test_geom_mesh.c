@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* World-space meshes: inline polygons, face and vertex normals, set_phong_threshold. */
 #include <math.h>
 #include <stdlib.h>

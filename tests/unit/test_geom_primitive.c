@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Primitives: counts, positions, orientation and closedness of Blender 2.79's operators. */
 #include <math.h>
 #include <stdlib.h>

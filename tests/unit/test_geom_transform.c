@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Transforms: Euler XYZ, T·R·S, look_at, affine inverse, normal matrix — against matrices
  * written out by hand. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The BI lamp model against values worked out by hand from bi-lamp-model.md §1, §2, §6. */
 #include "check.h"
 

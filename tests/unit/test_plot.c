@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The falloff plot (tools/lucerna/plot.c): extension dispatch, the axis mapping of plot.h,
  * failed writes, and curve (a) of `lucerna falloff --preset light-decays` in a PNG, found
  * at the pixels the documented layout puts it. Expected positions are worked out by hand

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The QMC sampling layer: radical inverses, Hammersley with offset, Keller's Halton step,
  * the disc warp and the disc basis. Expected values are worked out by hand in the comments. */
 #include <float.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The counter-based hash RNG: known answers, determinism, key sensitivity, range and
  * uniformity. */
 #include <stdint.h>

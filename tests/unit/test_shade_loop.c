@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's lamp loop (shade_lamp_loop / shade_one_light) against hand-computed closed forms.
  *
  * Common set-up unless a test says otherwise: shading point at the origin, normal and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* BI's shader functions against hand-computed values (bi-lamp-model.md §3). */
 #include "check.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The ray-shadow estimator with fake occluders: closed-form fractions (always lit, never lit,
  * a half-plane through the disc centre, per-origin blocking), the counted rays of each
  * sampling rule, and the batched replay against a naive sequential reference written here. */

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Usage: run.sh LUCERNA SCENE OUTDIR
 # Renders SCENE at 25 % (and a 5 % EXR) under valgrind memcheck: any invalid access, use of
 # uninitialised memory or definite/possible leak fails the test (--error-exitcode=1). Exits 77

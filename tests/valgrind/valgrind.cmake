@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A small render of examples/receding-spheres.yaml under valgrind memcheck (tests/valgrind/run.sh).
 # The renderer it checks is a second build of lucerna with -march=x86-64-v3 (AVX2, no AVX-512:
 # valgrind cannot execute AVX-512), made by this ExternalProject in <build>/valgrind-x86-64-v3.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Small command-line parsing helpers shared by the commands. */
 #ifndef LC_CLI_ARGS_H
 #define LC_CLI_ARGS_H

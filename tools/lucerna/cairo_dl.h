@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* cairo, opened when a plot is drawn (`lucerna falloff --plot`) rather than linked: with its
  * dependencies (fontconfig, freetype, X11 libraries…) it cost every run of the command ~4 ms
  * of start-up on the benchmark machine, renders included. plot.c calls cairo through

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #ifndef LC_CLI_H
 #define LC_CLI_H
 /* Each command takes argv with argv[0] = the command's name; returns the exit status. */

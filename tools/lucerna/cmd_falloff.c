@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna falloff: prints a lamp's distance factor and intensity (scene-format.md §8). */
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna info: a summary of a scene — objects, triangles, lamps and their settings. */
 #include <inttypes.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna render: renders a scene to PNG, EXR or PFM (scene-format.md §8). */
 #include <signal.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The lucerna command: dispatches to one file per command. */
 #include <stdio.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Falloff plots with cairo: the layout and axis mapping of plot.h, SVG and PNG output. */
 #include "plot.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Line plots of falloff curves, drawn with cairo, written as SVG or PNG
  * (`lucerna falloff --plot`).
  *
