@@ -4,7 +4,10 @@
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all test asan clean setup bench
+.PHONY: all test asan clean setup bench install uninstall deb deb-check
+# `make install` (docs/install.md): PREFIX (default /usr/local) and DESTDIR as usual; the GNU
+# install dirs (bin, lib or lib/<multiarch>, include, share/man, …) follow from PREFIX.
+PREFIX ?= /usr/local
 
 all: build/Makefile
 	cmake --build build -j $(JOBS)
@@ -30,6 +33,23 @@ bench:
 
 setup:
 	scripts/setup.sh
+
+install:
+	cmake -S . -B build -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(CMAKE_FLAGS)
+	cmake --build build -j $(JOBS)
+	DESTDIR=$(DESTDIR) cmake --install build
+
+# Removes what the last `make install` installed (build/install_manifest.txt); the same DESTDIR.
+uninstall:
+	DESTDIR=$(DESTDIR) scripts/uninstall.sh build/install_manifest.txt
+
+# The Debian packages (debian/): lucerna, liblucerna0, liblucerna-dev, python3-lucerna in ../
+deb:
+	dpkg-buildpackage -us -uc -b
+
+# Builds the packages in a scratch copy and checks them: lintian, contents, install and use.
+deb-check:
+	scripts/deb-check.sh
 
 clean:
 	rm -rf build build-asan build-bench

@@ -33,7 +33,8 @@ set_target_properties(lucerna_shared PROPERTIES OUTPUT_NAME lucerna
 target_include_directories(lucerna_shared INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-# The static library: the layers' archives merged into one (fat LTO objects: real code too).
+# The static library: the layers' archives merged into one (fat LTO objects, LTO sections
+# then removed: plain object code any C compiler links).
 set(LC_STATIC_LIB ${CMAKE_BINARY_DIR}/liblucerna.a)
 set(LC_MRI "CREATE ${LC_STATIC_LIB}\n")
 foreach(t ${LC_LAYER_LIBS})
@@ -49,6 +50,8 @@ endif()
 add_custom_command(OUTPUT ${LC_STATIC_LIB}
   COMMAND ${CMAKE_COMMAND} -E rm -f ${LC_STATIC_LIB}
   COMMAND ${LC_AR} -M < ${CMAKE_BINARY_DIR}/liblucerna.mri
+  # Only the real code: LTO bytecode would tie programs to this exact GCC.
+  COMMAND ${CMAKE_OBJCOPY} -R .gnu.lto_* -R .gnu.debuglto_* ${LC_STATIC_LIB}
   DEPENDS ${LC_LAYER_LIBS} ${LC_LAYER_FILES} ${CMAKE_BINARY_DIR}/liblucerna.mri
   COMMENT "Merging the layers into liblucerna.a" VERBATIM)
 add_custom_target(lucerna_static ALL DEPENDS ${LC_STATIC_LIB})
@@ -66,6 +69,10 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/LucernaConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 
 # Man pages and bash completion, generated from docs/ and the loader's key tables.
+# Debian's python3 (and its python3-numpy) before any other on PATH.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(LC_MAN_DIR ${CMAKE_BINARY_DIR}/man)
 set(LC_MAN_PAGES lucerna.1 lucerna-render.1 lucerna-falloff.1 lucerna-info.1 lucerna-scene.5)
@@ -82,8 +89,9 @@ add_custom_command(OUTPUT ${LC_MAN_OUT}
 file(GLOB LC_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.c)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/completion/lucerna
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py
-          --src ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/completion/lucerna
-  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py ${LC_SCENE_SOURCES} ${LC_CLI_SRC}
+          --cli $<TARGET_FILE:lucerna_cli> --src ${PROJECT_SOURCE_DIR}
+          --out ${CMAKE_BINARY_DIR}/completion/lucerna
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py ${LC_SCENE_SOURCES} lucerna_cli
   COMMENT "Generating the bash completion" VERBATIM)
 add_custom_target(lucerna_docs ALL DEPENDS ${LC_MAN_OUT} ${CMAKE_BINARY_DIR}/completion/lucerna)
 
