@@ -364,11 +364,13 @@ static void test_soft(void)
     for (int k = 0; k < 2; k++) {
         char set[96];
         snprintf(set, sizeof set, "objects.Lamp.lamp.shadow_ray_sample_method=%s", methods[k]);
-        const char *sets[] = {"objects.Lamp.lamp.shadow_ray_samples=16", set};
+        /* The ray counts below are those of tracing every ray: culling off (with it, most of
+         * these calls are answered without rays; test_shadow_cull checks the same image). */
+        const char *sets[] = {"objects.Lamp.lamp.shadow_ray_samples=16", set, "render.shadow_culling=OFF"};
         lc_render_stats st;
         lc_render_stats_init(&st);
         lc_scene *scene = NULL;
-        lc_image *img = render_keep(methods[k], base_scene, sets, 2, &st, NULL, &scene);
+        lc_image *img = render_keep(methods[k], base_scene, sets, 3, &st, NULL, &scene);
         if (!img) {
             lc_render_stats_free(&st);
             lc_scene_destroy(scene);

@@ -241,7 +241,7 @@ static void random_trial(trial *t)
     size_t o = (size_t)snprintf(c, SET_TEXT, "objects.Lamp.lamp.falloff_curve={points: [");
     float x = -1.0f;
     for (int i = 0; i < n; i++) {
-        x = nextafterf(x, 2.0f) + (float)(next_u32() % 1000) / 1000.0f;
+        x = nextafterf(x, INFINITY) + (float)(next_u32() % 1000) / 1000.0f; /* up, also past 2 */
         float y = random_float((lc_range){-10, 10, false, false});
         o += (size_t)snprintf(c + o, SET_TEXT - o, "%s[%.17g, %.17g]", i ? ", " : "", (double)x, (double)y);
     }
