@@ -90,7 +90,7 @@ expect_rc 0 "--help"
 for w in render info falloff --version; do out_has "$w" "--help"; done
 run render --help
 expect_rc 0 "render --help"
-for w in "-o OUT" "--depth" "--set KEY=VALUE" "--threads" "--region X0 Y0 X1 Y1" "--progress" "--stats"; do
+for w in "-o OUT" "--depth" "--set KEY=VALUE" "--threads" "--region X0 Y0 X1 Y1" "--progress" "--stats" "--shadow-culling"; do
     out_has "$w" "render --help"
 done
 run falloff --help
@@ -322,6 +322,32 @@ check "camera_rays = 48·36·16" [ "$(json_num camera_rays)" = 27648 ]
 # A region counts its own pixels: 32·24·8 = 6144.
 run render "$PLANE" --set render.use_antialiasing=true --region 10 5 42 29 --stats - -o s.png
 check "region camera_rays = 32·24·8" [ "$(json_num camera_rays)" = 6144 ]
+# Shadow culling: soft ray shadows on the lone plane, lamp above it. Nothing can block a ray,
+# so with culling every one of the 1728 calls is answered without rays; off traces all
+# 1728·16 rays; verify traces them and agrees; the images are the same file.
+SOFT="--set objects.Lamp.lamp.shadow_method=RAY_SHADOW --set objects.Lamp.lamp.shadow_ray_samples=4 --set objects.Lamp.lamp.shadow_soft_size=1 --set objects.Lamp.lamp.shadow_ray_sample_method=CONSTANT_QMC"
+run render "$PLANE" $SOFT --stats - -o con.pfm
+expect_rc 0 "render with soft shadows, culling on"
+out_has '"shadow_calls_culled": *{ *"lit": *1728, *"occluded": *0 *}' "--stats culled calls"
+out_has '"shadow_culling": *"on"' "--stats culling mode"
+check "culled: shadow_rays = 0" [ "$(json_num shadow_rays)" = 0 ]
+run render "$PLANE" $SOFT --shadow-culling off --stats - -o coff.pfm
+expect_rc 0 "--shadow-culling off"
+check "off: shadow_rays = 1728·16" [ "$(json_num shadow_rays)" = 27648 ]
+check "off: shadow_calls = 1728" [ "$(json_num shadow_calls)" = 1728 ]
+run render "$PLANE" $SOFT --shadow-culling verify --stats - -o cver.pfm
+expect_rc 0 "--shadow-culling verify"
+out_has '"shadow_culling": *"verify"' "--stats verify mode"
+check "culling on, off and verify: the same image" cmp -s con.pfm coff.pfm
+check "verify: the same image" cmp -s con.pfm cver.pfm
+run render "$PLANE" $SOFT --set render.shadow_culling=OFF --stats - -o coff.pfm
+check "render.shadow_culling=OFF traces" [ "$(json_num shadow_rays)" = 27648 ]
+run render "$PLANE" --shadow-culling maybe -o bad.png
+expect_rc 2 "--shadow-culling maybe"
+err_has "expected on, off or verify" "--shadow-culling maybe"
+run render "$PLANE" --set render.shadow_culling=MAYBE -o bad.png
+expect_rc 2 "render.shadow_culling=MAYBE"
+rm -f con.pfm coff.pfm cver.pfm
 # To a file.
 run render "$PLANE" --stats stats.json -o s.png
 expect_rc 0 "render --stats FILE"
