@@ -288,7 +288,8 @@ static bool triangle_meets(const shaft_query *q, dvec a, dvec b, dvec c)
     /* A sliver is decided by its box alone (its box already passed): the ray caster's
      * answer on a near-degenerate triangle is not worth a proof. */
     dvec e0 = dsub(b, a), e1 = dsub(c, a), e2 = dsub(c, b);
-    double longest = fmax(ddot(e0, e0), fmax(ddot(e1, e1), ddot(e2, e2)));
+    double l0 = ddot(e0, e0), l1 = ddot(e1, e1), l2 = ddot(e2, e2);
+    double longest = l0 > l1 ? (l0 > l2 ? l0 : l2) : (l1 > l2 ? l1 : l2);
     double area2 = dlen(dcross(e0, e1));
     if (!(area2 > 1e-3 * longest))
         return true;
@@ -376,31 +377,50 @@ static bool in_range(double x)
     return fabs(x) <= 1.844e18;
 }
 
-/* The pyramid's planes; false when the input does not make a proper pyramid. */
-static bool query_init(shaft_query *q, lc_vec3 origin, const lc_vec3 *region, uint32_t n)
+#define MAXD(a, b) ((a) > (b) ? (a) : (b))
+#define MIND(a, b) ((a) < (b) ? (a) : (b))
+
+/* The query's half-spaces. Their normals are those of the pyramid from origins[0] over the
+ * first region (its base plane and one plane through each edge); each offset is the largest
+ * value over every origin and every region point, plus the margin. So each half-space holds
+ * all those points, and their intersection holds the convex hull of them all: every segment
+ * from an origin to a point of its region, whatever the shapes. False on bad input. */
+static bool query_init(shaft_query *q, const lc_vec3 *origins, uint32_t origin_count,
+                       const lc_vec3 *regions, uint32_t n)
 {
-    if (!region || n < 3 || n > LC_SHAFT_REGION_MAX)
+    if (!origins || !regions || origin_count == 0 || n < 3 || n > LC_SHAFT_REGION_MAX)
         return false;
-    dvec o = dv_f(origin), r[LC_SHAFT_REGION_MAX], centre = dv(0, 0, 0);
-    double scale = fmax(fabs(o.x), fmax(fabs(o.y), fabs(o.z)));
-    for (uint32_t k = 0; k < n; k++) {
-        r[k] = dv_f(region[k]);
-        if (!in_range(r[k].x) || !in_range(r[k].y) || !in_range(r[k].z))
+    uint32_t total = origin_count * (n + 1);
+    double scale = 0.0;
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (uint32_t i = 0; i < total; i++) {
+        uint32_t o = i / (n + 1), k = i % (n + 1);
+        dvec p = dv_f(k == n ? origins[o] : regions[o * n + k]);
+        if (!in_range(p.x) || !in_range(p.y) || !in_range(p.z))
             return false;
-        centre = dv(centre.x + r[k].x / n, centre.y + r[k].y / n, centre.z + r[k].z / n);
-        scale = fmax(scale, fmax(fabs(r[k].x), fmax(fabs(r[k].y), fabs(r[k].z))));
+        double c[3] = {p.x, p.y, p.z};
+        for (int a = 0; a < 3; a++) {
+            lo[a] = MIND(lo[a], c[a]);
+            hi[a] = MAXD(hi[a], c[a]);
+            scale = MAXD(scale, fabs(c[a]));
+        }
     }
-    if (!in_range(o.x) || !in_range(o.y) || !in_range(o.z))
-        return false;
-    for (uint32_t k = 0; k < n; k++)
-        scale = fmax(scale, dlen(dsub(r[k], o)));
+    for (int a = 0; a < 3; a++)
+        scale = MAXD(scale, hi[a] - lo[a]);
     /* The margin covers float rounding of the rays (origin, unit direction, end point) and
      * of the ray caster's own arithmetic, all relative to the coordinates' size: 1e-5 of it
      * is about a hundred float ulps. */
     double margin = 1e-5 * scale;
     q->margin = margin;
+    for (int a = 0; a < 3; a++)
+        q->lo[a] = lo[a] - margin, q->hi[a] = hi[a] + margin;
 
-    /* The region's plane (Newell's normal), facing away from the origin. */
+    dvec o = dv_f(origins[0]), r[LC_SHAFT_REGION_MAX], centre = dv(0, 0, 0);
+    for (uint32_t k = 0; k < n; k++) {
+        r[k] = dv_f(regions[k]);
+        centre = dv(centre.x + r[k].x / n, centre.y + r[k].y / n, centre.z + r[k].z / n);
+    }
+    /* The base normal (Newell's), facing away from the origin. */
     dvec nb = dv(0, 0, 0);
     for (uint32_t k = 0; k < n; k++) {
         dvec a = dsub(r[k], centre), b = dsub(r[(k + 1) % n], centre);
@@ -410,54 +430,42 @@ static bool query_init(shaft_query *q, lc_vec3 origin, const lc_vec3 *region, ui
     double l = dlen(nb);
     if (!(l > 0) || !isfinite(l))
         return false;
-    nb = dv(nb.x / l, nb.y / l, nb.z / l);
-    double h = ddot(nb, dsub(centre, o));
-    if (h < 0)
-        nb = dv(-nb.x, -nb.y, -nb.z), h = -h;
-    if (!(h > 100 * margin))
-        return false;
-    /* Planar: every point within a fraction of the margin of the plane. */
-    for (uint32_t k = 0; k < n; k++)
-        if (fabs(ddot(nb, dsub(r[k], centre))) > 0.1 * margin)
-            return false;
+    if (ddot(nb, dsub(centre, o)) < 0)
+        l = -l;
     int c = 0;
-    q->p[c++] = (plane){nb.x, nb.y, nb.z, ddot(nb, centre) + margin};
+    q->p[c++] = (plane){nb.x / l, nb.y / l, nb.z / l, 0};
     for (uint32_t k = 0; k < n; k++) {
         dvec s = dcross(dsub(r[k], o), dsub(r[(k + 1) % n], o));
         double sl = dlen(s);
         if (!(sl > 0) || !isfinite(sl))
             return false;
-        s = dv(s.x / sl, s.y / sl, s.z / sl);
         if (ddot(s, dsub(centre, o)) > 0)
-            s = dv(-s.x, -s.y, -s.z);
-        q->p[c++] = (plane){s.x, s.y, s.z, ddot(s, o) + margin};
+            sl = -sl;
+        q->p[c++] = (plane){s.x / sl, s.y / sl, s.z / sl, 0};
     }
     q->count = c;
-    /* Convex as seen from the origin: every region point inside every side plane. */
-    for (int i = 1; i < c; i++)
-        for (uint32_t k = 0; k < n; k++)
-            if (plane_eval(&q->p[i], r[k]) > 0)
-                return false;
-    for (int k = 0; k < 3; k++) {
-        double lo = k == 0 ? o.x : k == 1 ? o.y : o.z, hi = lo;
-        for (uint32_t j = 0; j < n; j++) {
-            double x = k == 0 ? r[j].x : k == 1 ? r[j].y : r[j].z;
-            lo = fmin(lo, x);
-            hi = fmax(hi, x);
+    for (int i = 0; i < c; i++) {
+        plane *p = &q->p[i];
+        double m = -HUGE_VAL;
+        for (uint32_t j = 0; j < total; j++) {
+            uint32_t oi = j / (n + 1), k = j % (n + 1);
+            lc_vec3 x = k == n ? origins[oi] : regions[oi * n + k];
+            double v = p->nx * x.x + p->ny * x.y + p->nz * x.z;
+            m = MAXD(m, v);
         }
-        q->lo[k] = lo - margin;
-        q->hi[k] = hi + margin;
+        p->c = m + margin;
     }
     return true;
 }
 
-bool lc_shaft_clear(const lc_shaft *shaft, lc_vec3 origin, const lc_vec3 *region,
-                    uint32_t region_count, const lc_accel_skip *skip, uint32_t layer_mask)
+bool lc_shaft_clear(const lc_shaft *shaft, const lc_vec3 *origins, uint32_t origin_count,
+                    const lc_vec3 *regions, uint32_t region_count, const lc_accel_skip *skip,
+                    uint32_t layer_mask)
 {
     if (!shaft)
         return false;
     shaft_query q;
-    if (!query_init(&q, origin, region, region_count))
+    if (!query_init(&q, origins, origin_count, regions, region_count))
         return false;
     uint32_t skip_mesh = skip ? skip->mesh : LC_ACCEL_NONE;
     uint32_t skip_face = skip ? skip->face : LC_ACCEL_NONE;

@@ -42,12 +42,15 @@ void lc_shaft_destroy(lc_shaft *shaft);
 /* Bytes the structure keeps (nodes and face indices; the borrowed meshes not counted). */
 size_t lc_shaft_memory_bytes(const lc_shaft *shaft);
 
-/* True when provably no face blocks any segment from `origin` to a point of the convex
- * polygon region[0 .. region_count) (3 … LC_SHAFT_REGION_MAX points, in order around it,
- * planar, the origin off its plane), under the rules of lc_accel_occluded16 with `skip`
- * (may be NULL) and `layer_mask`. False whenever that cannot be shown, including bad input.
+/* True when provably no face blocks any segment from origins[i] to a point of its region,
+ * the convex polygon regions[i·region_count .. (i + 1)·region_count) (3 … LC_SHAFT_REGION_MAX
+ * points in order around it; origin_count ≥ 1), under the rules of lc_accel_occluded16 with
+ * `skip` (may be NULL) and `layer_mask`. All origins are tested in one pass over a shaft
+ * holding every segment: the planes of the first origin's pyramid, each moved out over every
+ * origin and region point. False whenever that cannot be shown, including bad input.
  * Thread safety: safe concurrently. */
-bool lc_shaft_clear(const lc_shaft *shaft, lc_vec3 origin, const lc_vec3 *region,
-                    uint32_t region_count, const lc_accel_skip *skip, uint32_t layer_mask);
+bool lc_shaft_clear(const lc_shaft *shaft, const lc_vec3 *origins, uint32_t origin_count,
+                    const lc_vec3 *regions, uint32_t region_count, const lc_accel_skip *skip,
+                    uint32_t layer_mask);
 
 #endif

@@ -326,12 +326,15 @@ uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3
         return 0;
     lc_vec3 ru, rv, lamp = query->lamp_position;
     lc_shadow_basis(query, query->origins[origin], &ru, &rv);
-    const uint32_t n = LC_SHADOW_REGION_SIDES;
-    double radius = 0.5 * fabs((double)soft) * (1.0 + 1e-6) / cos(LC_SHADOW_PI / n);
-    for (uint32_t k = 0; k < n; k++) {
-        double a = 2.0 * LC_SHADOW_PI * k / n, c = radius * cos(a), s = radius * sin(a);
+    /* (cos, sin) of 2πk/8, and 1/cos(π/8) = sqrt(4 − 2·sqrt(2)) for the circumscribed radius */
+    static const double h = 0.70710678118654752440;
+    static const double cs[8][2] = {{1, 0}, {h, h}, {0, 1}, {-h, h}, {-1, 0}, {-h, -h}, {0, -1}, {h, -h}};
+    _Static_assert(LC_SHADOW_REGION_SIDES == 8, "the table is an octagon");
+    double radius = 0.5 * fabs((double)soft) * (1.0 + 1e-6) * 1.0823922002923939688;
+    for (uint32_t k = 0; k < LC_SHADOW_REGION_SIDES; k++) {
+        double c = radius * cs[k][0], s = radius * cs[k][1];
         out[k] = lc_v3((float)(lamp.x + c * ru.x + s * rv.x), (float)(lamp.y + c * ru.y + s * rv.y),
                        (float)(lamp.z + c * ru.z + s * rv.z));
     }
-    return n;
+    return LC_SHADOW_REGION_SIDES;
 }

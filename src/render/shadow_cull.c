@@ -37,12 +37,16 @@ bool lc_shadow_cull_lit(const lc_render_state *state, const lc_shadow_query *que
 {
     if (!state->shaft)
         return false;
-    lc_vec3 region[LC_SHAFT_REGION_MAX];
-    /* Ray n starts at origin n mod origin_count: each origin's shaft must be clear. */
-    for (uint32_t o = 0; o < query->origin_count; o++) {
-        uint32_t n = lc_shadow_region(query, o, region);
-        if (n == 0 || !lc_shaft_clear(state->shaft, query->origins[o], region, n, skip, layer_mask))
+    lc_vec3 regions[LC_SHADOW_MAX_ORIGINS * LC_SHADOW_REGION_SIDES];
+    uint32_t n = 0, count = query->origin_count;
+    if (count == 0 || count > LC_SHADOW_MAX_ORIGINS)
+        return false;
+    /* Ray j starts at origin j mod origin_count and ends in that origin's region. */
+    for (uint32_t o = 0; o < count; o++) {
+        uint32_t k = lc_shadow_region(query, o, regions + o * LC_SHADOW_REGION_SIDES);
+        if (k != LC_SHADOW_REGION_SIDES)
             return false;
+        n = k;
     }
-    return true;
+    return lc_shaft_clear(state->shaft, query->origins, count, regions, n, skip, layer_mask);
 }

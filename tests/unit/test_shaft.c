@@ -123,18 +123,42 @@ static int trace_region(const world *w, lc_vec3 o, const lc_vec3 *reg, int n, co
     return blocked;
 }
 
+static bool clear1(const world *w, lc_vec3 o, const lc_vec3 *reg, int n, const lc_accel_skip *skip,
+                   uint32_t layers)
+{
+    return lc_shaft_clear(w->shaft, &o, 1, reg, (uint32_t)n, skip, layers);
+}
+
 /* One query: if the shaft is clear, no ray may be blocked. */
 static void query(const world *w, lc_vec3 o, const lc_vec3 *reg, int n, const lc_accel_skip *skip,
                   uint32_t layers)
 {
     query_count++;
-    if (!lc_shaft_clear(w->shaft, o, reg, (uint32_t)n, skip, layers))
+    if (!lc_shaft_clear(w->shaft, &o, 1, reg, (uint32_t)n, skip, layers))
         return;
     clear_count++;
     int b = trace_region(w, o, reg, n, skip, layers);
     if (b) {
         violations++;
         fprintf(stderr, "shaft said clear, %d rays blocked: origin (%.9g %.9g %.9g)\n", b, o.x, o.y, o.z);
+    }
+}
+
+/* Several origins (an OSA call: points near each other on one face plane), each with its
+ * own region: if the joint shaft is clear, no ray of any origin may be blocked. */
+static void query_many(const world *w, const lc_vec3 *o, int count, const lc_vec3 *regs, int n,
+                       const lc_accel_skip *skip, uint32_t layers)
+{
+    query_count++;
+    if (!lc_shaft_clear(w->shaft, o, (uint32_t)count, regs, (uint32_t)n, skip, layers))
+        return;
+    clear_count++;
+    for (int i = 0; i < count; i++) {
+        int b = trace_region(w, o[i], regs + i * n, n, skip, layers);
+        if (b) {
+            violations++;
+            fprintf(stderr, "joint shaft said clear, origin %d: %d rays blocked\n", i, b);
+        }
     }
 }
 
@@ -197,6 +221,18 @@ static void random_soups(void)
             polygon(lamp, axis, scale * (0.05 + 0.6 * urand()), n, urand(), reg);
             uint32_t layers = qi % 5 == 0 ? 2u : qi % 5 == 1 ? 1u : 0xFFFFFFFFu;
             query(&w, o, reg, n, qi % 6 == 0 ? NULL : &skip, layers);
+            /* the same with 2 … 8 origins spread over the face's plane around o */
+            lc_vec3 os[8], regs[8 * 8];
+            int count = 2 + qi % 7;
+            lc_vec3 e1 = lc_v3_sub(b, a), e2 = lc_v3_sub(c, a);
+            double spread = 0.02 * urand();
+            for (int i = 0; i < count; i++) {
+                double p = spread * srand1(), r = spread * srand1();
+                os[i] = lc_v3((float)(o.x + p * e1.x + r * e2.x), (float)(o.y + p * e1.y + r * e2.y),
+                              (float)(o.z + p * e1.z + r * e2.z));
+                polygon(lamp, lc_v3_normalize(lc_v3_sub(os[i], lamp)), scale * 0.3, 8, 0.1 * i, regs + 8 * i);
+            }
+            query_many(&w, os, count, regs, 8, &skip, layers);
         }
         world_free(&w);
     }
@@ -232,28 +268,28 @@ static void worked_cases(void)
     /* Lamp straight above (−0.5, −0.5, 2), disc radius 0.1: the shaft from (−0.5, −0.5, 0)
      * stays within 0.1 of x = −0.5, far from the occluder (x ≥ 0): clear. */
     polygon(lc_v3(-0.5f, -0.5f, 2), lc_v3(0, 0, -1), 0.1, 8, 0, reg);
-    CHECK(lc_shaft_clear(w.shaft, lc_v3(-0.5f, -0.5f, 0), reg, 8, &skip, 1));
+    CHECK(clear1(&w, lc_v3(-0.5f, -0.5f, 0), reg, 8, &skip, 1));
     /* Without the skip face the origin lies on the ground quad itself: not clear. */
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(-0.5f, -0.5f, 0), reg, 8, NULL, 1));
+    CHECK(!clear1(&w, lc_v3(-0.5f, -0.5f, 0), reg, 8, NULL, 1));
     /* The same shaft moved over the occluder's edge x = 0: at z = 1 it spans x within
      * ±0.05 of 0, so it meets the occluder: not clear. */
     polygon(lc_v3(0, 0.5f, 2), lc_v3(0, 0, -1), 0.1, 8, 0, reg);
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(0, 0.5f, 0), reg, 8, &skip, 1));
+    CHECK(!clear1(&w, lc_v3(0, 0.5f, 0), reg, 8, &skip, 1));
     /* An origin at x = −0.06 under that lamp: halfway up, at z = 1, the shaft reaches
      * x = −0.06/2 + 0.1/2 = 0.02 > 0: it meets the occluder: not clear. From x = −0.2 it
      * reaches −0.1 + 0.05 = −0.05 < 0 (the margin is 1e-5 of the size, 2e-5): clear. */
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(-0.06f, 0.5f, 0), reg, 8, &skip, 1));
-    CHECK(lc_shaft_clear(w.shaft, lc_v3(-0.2f, 0.5f, 0), reg, 8, &skip, 1));
+    CHECK(!clear1(&w, lc_v3(-0.06f, 0.5f, 0), reg, 8, &skip, 1));
+    CHECK(clear1(&w, lc_v3(-0.2f, 0.5f, 0), reg, 8, &skip, 1));
     /* The occluder on another layer, or not casting: clear again. */
-    CHECK(lc_shaft_clear(w.shaft, lc_v3(0, 0.5f, 0), reg, 8, &skip, 2));
-    /* Degenerate input: too few points, the origin in the region's plane, NaN. */
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(-0.5f, -0.5f, 0), reg, 2, &skip, 1));
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(0.05f, 0.5f, 2), reg, 8, &skip, 1));
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(NAN, 0.5f, 0), reg, 8, &skip, 1));
+    CHECK(clear1(&w, lc_v3(0, 0.5f, 0), reg, 8, &skip, 2));
+    /* Degenerate input: too few points, NaN; the origin in the region's plane. */
+    CHECK(!clear1(&w, lc_v3(-0.5f, -0.5f, 0), reg, 2, &skip, 1));
+    query(&w, lc_v3(0.05f, 0.5f, 2), reg, 8, &skip, 1); /* in the region's plane: checked rays */
+    CHECK(!clear1(&w, lc_v3(NAN, 0.5f, 0), reg, 8, &skip, 1));
     /* An occluder touching the region: a region polygon at z = 1 whose corner lies on the
      * occluder's edge: not clear (the far end is open for rays, but the test is conservative). */
     polygon(lc_v3(-0.1f, 0.5f, 1), lc_v3(0, 0, -1), 0.1, 8, 0, reg);
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(-0.1f, 0.5f, 0), reg, 8, &skip, 1));
+    CHECK(!clear1(&w, lc_v3(-0.1f, 0.5f, 0), reg, 8, &skip, 1));
     CHECK(lc_shaft_memory_bytes(w.shaft) > 0);
     world_free(&w);
 
@@ -276,12 +312,12 @@ static void worked_cases(void)
     world_build(&w);
     lc_accel_skip centre = {0, 4};
     polygon(lc_v3(1.5f, 1.5f, 3), lc_v3(0, 0, -1), 0.3, 8, 0, reg);
-    CHECK(lc_shaft_clear(w.shaft, lc_v3(1.5f, 1.5f, 0), reg, 8, &centre, 1));
+    CHECK(clear1(&w, lc_v3(1.5f, 1.5f, 0), reg, 8, &centre, 1));
     /* exactly on the shared edge x = 1: the neighbour touches the origin: not clear */
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(1.0f, 1.5f, 0), reg, 8, &centre, 1));
+    CHECK(!clear1(&w, lc_v3(1.0f, 1.5f, 0), reg, 8, &centre, 1));
     /* rays grazing along the grid (lamp at the horizon): not clear */
     polygon(lc_v3(10, 1.5f, 0), lc_v3(-1, 0, 0), 0.3, 8, 0, reg);
-    CHECK(!lc_shaft_clear(w.shaft, lc_v3(1.5f, 1.5f, 0), reg, 8, &centre, 1));
+    CHECK(!clear1(&w, lc_v3(1.5f, 1.5f, 0), reg, 8, &centre, 1));
     /* random origins all over the grid, lamp high and low: every clear answer checked */
     for (int i = 0; i < 400; i++) {
         float x = (float)(3 * urand()), y = (float)(3 * urand());
