@@ -174,6 +174,7 @@ def main():
     ap.add_argument("--quick", action="store_true", help="skip the 10 M scene and POV-Ray AA at 1 thread")
     ap.add_argument("--no-pov", action="store_true")
     ap.add_argument("--table", metavar="RESULTS.jsonl", help="only print the table of an earlier run's results")
+    ap.add_argument("--culling", action="store_true", help="only the shadow-culling cases (bench/culling.py)")
     args = ap.parse_args()
     if args.table:
         results = [json.loads(line) for line in open(args.table)]
@@ -210,6 +211,17 @@ def main():
                    "uptime_start": uptime(), "reps": args.reps,
                    "povray": subprocess.run([povray, "--version"], capture_output=True, text=True)
                    .stderr.split("\n")[1].strip() if povray else None}, log)
+
+    if args.culling:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import culling
+        culling.run_culling(args, {
+            "lucerna": lucerna, "limit": limit, "povray": None if args.no_pov else povray, "emit": emit,
+            "results": results, "log": log, "run_measured": run_measured, "median_of": median_of,
+            "sets_args": sets_args, "SPHERES": SPHERES, "SHADOWS": SHADOWS, "OSA": OSA, "POV_SCENE": POV_SCENE,
+            "POV_AA": POV_AA, "big_scene": big_scene, "BIG": BIG})
+        emit(results, {"case": "machine", "uptime_end": uptime()}, log)
+        return
 
     # Lucerna on the receding spheres.
     images = {}

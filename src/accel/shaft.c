@@ -390,15 +390,22 @@ static bool query_init(shaft_query *q, const lc_vec3 *origins, uint32_t origin_c
 {
     if (!origins || !regions || origin_count == 0 || n < 3 || n > LC_SHAFT_REGION_MAX)
         return false;
+    /* every point of the hull: the origins, then the region points */
+    enum { POINTS_MAX = 16 * (LC_SHAFT_REGION_MAX + 1) };
+    if (origin_count > 16)
+        return false;
     uint32_t total = origin_count * (n + 1);
+    double px[POINTS_MAX], py[POINTS_MAX], pz[POINTS_MAX];
+    for (uint32_t i = 0; i < total; i++) {
+        lc_vec3 p = i < origin_count ? origins[i] : regions[i - origin_count];
+        px[i] = p.x, py[i] = p.y, pz[i] = p.z;
+    }
     double scale = 0.0;
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (uint32_t i = 0; i < total; i++) {
-        uint32_t o = i / (n + 1), k = i % (n + 1);
-        dvec p = dv_f(k == n ? origins[o] : regions[o * n + k]);
-        if (!in_range(p.x) || !in_range(p.y) || !in_range(p.z))
+        if (!in_range(px[i]) || !in_range(py[i]) || !in_range(pz[i]))
             return false;
-        double c[3] = {p.x, p.y, p.z};
+        double c[3] = {px[i], py[i], pz[i]};
         for (int a = 0; a < 3; a++) {
             lo[a] = MIND(lo[a], c[a]);
             hi[a] = MAXD(hi[a], c[a]);
@@ -448,9 +455,7 @@ static bool query_init(shaft_query *q, const lc_vec3 *origins, uint32_t origin_c
         plane *p = &q->p[i];
         double m = -HUGE_VAL;
         for (uint32_t j = 0; j < total; j++) {
-            uint32_t oi = j / (n + 1), k = j % (n + 1);
-            lc_vec3 x = k == n ? origins[oi] : regions[oi * n + k];
-            double v = p->nx * x.x + p->ny * x.y + p->nz * x.z;
+            double v = p->nx * px[j] + p->ny * py[j] + p->nz * pz[j];
             m = MAXD(m, v);
         }
         p->c = m + margin;
