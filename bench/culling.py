@@ -191,9 +191,4 @@ def run_culling(args, ctx):
                 "%.1f ms (%.1f-%.1f)" % (statistics.median(serial), serial[0], serial[-1]), "<= 12 ms",
                 statistics.median(serial) <= 12)
 
-    w = max(len(r[0]) for r in rows)
-    print()
-    print("| %-*s | %s | %s | %s |" % (w, "shadow culling (same run)", "value", "target", ""))
-    print("|%s|---|---|---|" % ("-" * (w + 2)))
-    for r in rows:
-        print("| %-*s | %s | %s | %s |" % (w, r[0], r[1], r[2], r[3]))
+    ctx["print_rows"](rows, "shadow culling (same run)")

@@ -219,7 +219,7 @@ def main():
             "lucerna": lucerna, "limit": limit, "povray": None if args.no_pov else povray, "emit": emit,
             "results": results, "log": log, "run_measured": run_measured, "median_of": median_of,
             "sets_args": sets_args, "SPHERES": SPHERES, "SHADOWS": SHADOWS, "OSA": OSA, "POV_SCENE": POV_SCENE,
-            "POV_AA": POV_AA, "big_scene": big_scene, "BIG": BIG})
+            "POV_AA": POV_AA, "big_scene": big_scene, "BIG": BIG, "print_rows": print_rows})
         emit(results, {"case": "machine", "uptime_end": uptime()}, log)
         return
 
@@ -442,9 +442,14 @@ def table(results, errors, absolute):
                     "< 1 s" if name == "tri1m" else "-", r["load_build_s"] < 1.0 if name == "tri1m" else None)
                 row("%s %dt: peak RSS / triangle" % (name, th), "%.0f B (%.0f MB)" % (r["bytes_per_triangle"], r["peak_rss_bytes"] / 1e6),
                     "<= 200 B", r["bytes_per_triangle"] <= 200)
+    print_rows(rows, "ratio (same run)")
+
+
+def print_rows(rows, title):
+    """A Markdown table of (what, value, target, verdict) rows."""
     w = max(len(r[0]) for r in rows)
     print()
-    print("| %-*s | %s | %s | %s |" % (w, "ratio (same run)", "value", "target", ""))
+    print("| %-*s | %s | %s | %s |" % (w, title, "value", "target", ""))
     print("|%s|---|---|---|" % ("-" * (w + 2)))
     for r in rows:
         print("| %-*s | %s | %s | %s |" % (w, r[0], r[1], r[2], r[3]))
