@@ -1,6 +1,7 @@
 #!/bin/sh
 # End-to-end tests of `lucerna convert` (cli.md, "lucerna convert"). LC_CLI is the binary,
-# LC_SOURCE_DIR the project. For every example scene and every ok-* scene of the fuzz corpus:
+# LC_SOURCE_DIR the project. For every example scene, every ok-* scene of the fuzz corpus and
+# every BI 2.79 reference case (tests/bi279, inline meshes exported from Blender):
 # (a) the converted file loads, (b) converting it again gives the same bytes (but for the
 # first comment line, which names the source), (c) YAML -> JSON -> YAML gives the same bytes,
 # (d) rendering the converted file gives the same float image as rendering the source, bit
@@ -43,12 +44,13 @@ mkdir -p "$T/conv"
 cd "$T" || exit 1
 
 # ---- every example and corpus scene ----
-for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-*; do
+for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-* "$SRC"/tests/bi279/cases/*/scene.yaml; do
     b=$(basename "$f")
+    [ "$b" = scene.yaml ] && b=$(basename "$(dirname "$f")").yaml # the BI 2.79 reference cases
     run convert "$f" -o "conv/$b.yaml"
     expect_rc 0 "convert $b"
     [ -s "conv/$b.yaml" ] && ok || bad "convert $b wrote nothing"
-    if head -n 1 "conv/$b.yaml" | grep -q "^# $b, converted by lucerna [0-9.]* convert\$"; then ok; else
+    if head -n 1 "conv/$b.yaml" | grep -q "^# $(basename "$f"), converted by lucerna [0-9.]* convert\$"; then ok; else
         bad "$b: the header comment is '$(head -n 1 "conv/$b.yaml")'"; fi
     if grep -q '^format: lucerna/1$' "conv/$b.yaml"; then ok; else bad "$b: no format line"; fi
     # Every section is written, in the documented order.
