@@ -1,5 +1,6 @@
 /* Fuzz target: arbitrary bytes as a scene file (lc_scene_load_memory). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fuzz.h"
@@ -19,6 +20,36 @@ static void check_failure(lc_status st, const lc_scene *s, const lc_diag *diag)
     if (diag->status != st || !diag->message[0] || !diag->file[0])
         lc_fuzz_violation(target, "a failed load left the diagnostic without status, "
                                   "file or message");
+}
+
+/* A loaded scene writes (YAML and JSON), the text loads, and writing that scene again gives
+ * the same text (lc_scene_write_memory). */
+static void check_written(const lc_scene *s)
+{
+    for (int json = 0; json < 2; json++) {
+        lc_scene_write_options o;
+        lc_scene_write_options_init(&o);
+        o.syntax = json ? LC_SCENE_SYNTAX_JSON : LC_SCENE_SYNTAX_YAML;
+        char *text = NULL, *again = NULL;
+        size_t size = 0, size2 = 0;
+        lc_scene *back = NULL;
+        lc_diag diag;
+        lc_diag_init(&diag);
+        lc_status st = lc_scene_write_memory(s, &o, &text, &size, &diag);
+        if (st == LC_ERROR_NOMEM)
+            return;
+        if (st != LC_OK)
+            lc_fuzz_violation(target, "a loaded scene does not write");
+        st = lc_scene_load_memory(text, size, "fuzz.yaml", NULL, 0, &back, &diag);
+        if (st == LC_OK && lc_scene_write_memory(back, &o, &again, &size2, &diag) == LC_OK &&
+            (size2 != size || memcmp(text, again, size)))
+            lc_fuzz_violation(target, "writing a written scene again changes the text");
+        if (st != LC_OK && st != LC_ERROR_NOMEM)
+            lc_fuzz_violation(target, "a written scene does not load");
+        lc_scene_destroy(back);
+        free(text);
+        free(again);
+    }
 }
 
 static void check_scene(const lc_scene *s)
@@ -47,6 +78,7 @@ static void check_scene(const lc_scene *s)
     }
     if (lc_scene_object_name(s, n) || lc_scene_object_name(s, -1))
         lc_fuzz_violation(target, "an object name past the end");
+    check_written(s);
 }
 
 int lc_fuzz_scene(const uint8_t *data, size_t size)
