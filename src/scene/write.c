@@ -161,7 +161,9 @@ static void word(emitter *e, const char *w)
         puts_(e, w);
 }
 
-/* Any text, double-quoted with JSON's escapes (which YAML's double quotes read the same). */
+/* Any text, double-quoted with JSON's escapes (which YAML's double quotes read the same).
+ * Besides the C0 controls and DEL, the characters YAML does not allow unescaped are escaped
+ * too: the C1 controls U+0080 … U+009F, U+FEFF, U+FFFE and U+FFFF. */
 static void string(emitter *e, const char *s)
 {
     value_start(e);
@@ -172,6 +174,13 @@ static void string(emitter *e, const char *s)
             esc[0] = '\\', esc[1] = (char)*p, esc[2] = '\0';
         } else if (*p < 0x20 || *p == 0x7F) {
             snprintf(esc, sizeof esc, "\\u%04x", *p);
+        } else if (p[0] == 0xC2 && p[1] >= 0x80 && p[1] <= 0x9F) {
+            snprintf(esc, sizeof esc, "\\u%04x", p[1]);
+            p++;
+        } else if (p[0] == 0xEF && ((p[1] == 0xBB && p[2] == 0xBF) ||
+                                    (p[1] == 0xBF && (p[2] == 0xBE || p[2] == 0xBF)))) {
+            snprintf(esc, sizeof esc, "\\u%s", p[1] == 0xBB ? "feff" : p[2] == 0xBE ? "fffe" : "ffff");
+            p += 2;
         } else {
             esc[0] = (char)*p, esc[1] = '\0';
         }
@@ -398,11 +407,12 @@ static char *relative_path(const char *from, const char *target)
         if (a == '\0' || a != b)
             break;
     }
+    int ups = 0;
     if (!strcmp(from, "/"))
         common = 0;
-    int ups = 0;
-    for (const char *p = from + common; *p; p++)
-        ups += *p == '/';
+    else
+        for (const char *p = from + common; *p; p++)
+            ups += *p == '/';
     const char *rest = target + common + 1;
     size_t n = 3 * (size_t)ups + strlen(rest) + 1;
     char *out = malloc(n);
@@ -450,9 +460,7 @@ static void write_mesh(writer *w, const lc_object *o)
         char *resolved = realpath(m->file, NULL);
         char *rel = resolved ? relative_path(w->mesh_folder, resolved) : NULL;
         if (!resolved)
-            w->status = lc_diag_set(w->diag, LC_ERROR_IO, w->scene->file, m->line, m->column,
-                                    "mesh.file", "cannot resolve the mesh file %s: %s", m->file,
-                                    strerror(errno));
+            w->status = lc_image_io_error(w->diag, m->file, "resolve", "the mesh file", errno);
         else if (!rel)
             w->status = lc_diag_set(w->diag, LC_ERROR_NOMEM, w->scene->file, 0, 0, "", "out of memory");
         begin(e, true, true);
@@ -577,8 +585,8 @@ static lc_status write_text(const lc_scene *scene, const lc_scene_write_options 
 {
     char *folder = realpath(mesh_folder && mesh_folder[0] ? mesh_folder : ".", NULL);
     if (!folder)
-        return lc_diag_set(diag, LC_ERROR_IO, mesh_folder && mesh_folder[0] ? mesh_folder : ".",
-                           0, 0, "", "cannot resolve the output folder: %s", strerror(errno));
+        return lc_image_io_error(diag, mesh_folder && mesh_folder[0] ? mesh_folder : ".",
+                                 "resolve", "the output folder", errno);
     writer w = {.scene = scene, .mesh_folder = folder, .diag = diag, .status = LC_OK};
     w.e.json = json;
     if (!json && options && options->comment) {

@@ -126,6 +126,7 @@ objects:
   - {name: "- [x]", type: MESH, material: "a \"quoted\" \\ name: #1\ttab", mesh: {primitive: CUBE}}
   - {name: "123", type: MESH, material: "true", location: [0, 0, 3], mesh: {primitive: PLANE}}
   - {name: "Lämpchen ✦", type: LAMP, location: [2, -3, 5]}
+  - {name: "c1 \x81 bom \ufeff nel \u0085 ls \u2028 nonchar \uffff", type: LAMP, location: [-2, -3, 5]}
 YAML
 run convert names.yaml -o names.out.yaml
 expect_rc 0 "convert odd names"
@@ -138,6 +139,10 @@ body names.back.yaml >"$T/body2"
 same_file "$T/body1" "$T/body2" "odd names survive YAML -> JSON -> YAML"
 run info names.out.yaml
 if grep -q 'Lämpchen ✦' "$T/out"; then ok; else bad "the UTF-8 lamp name is lost"; fi
+# The characters YAML must not hold raw are escaped (C1 controls, BOM, U+FFFF); U+2028 is
+# printable and stays raw.
+if grep -q 'name: "c1 \\u0081 bom \\ufeff nel \\u0085 ls '"$(printf '\342\200\250')"' nonchar \\uffff"' names.out.yaml; then ok; else
+    bad "escaped special characters: $(grep c1 names.out.yaml)"; fi
 render_pfm names.yaml src.pfm
 render_pfm names.out.yaml out.pfm
 same_file src.pfm out.pfm "odd names: the render of the conversion is bit-identical"

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
@@ -400,6 +401,37 @@ static void test_files(void)
     CHECK(text && !strncmp(text, "# first\n# second\nformat: lucerna/1\n", 35));
     free(text);
     unlink(path);
+    /* Mesh file paths relative to the folder the text is for: the root, the file's own
+     * folder and a folder beside it. */
+    char mesh[300], sub[300], scene_text[600], want[400];
+    snprintf(mesh, sizeof mesh, "%s/m.obj", dir);
+    snprintf(sub, sizeof sub, "%s/sub", dir);
+    FILE *m = fopen(mesh, "w");
+    CHECK(m != NULL);
+    if (m) {
+        fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", m);
+        fclose(m);
+    }
+    CHECK(mkdir(sub, 0755) == 0);
+    snprintf(scene_text, sizeof scene_text,
+             "format: lucerna/1\nobjects:\n  - {name: M, type: MESH, mesh: {file: \"%s\"}}\n", mesh);
+    lc_scene *ms = NULL;
+    CHECK(lc_scene_load_string(scene_text, "mesh.yaml", NULL, 0, &ms, &d) == LC_OK);
+    const char *folders[] = {"/", dir, sub};
+    for (int i = 0; ms && i < 3; i++) {
+        lc_scene_write_options_init(&o);
+        o.mesh_folder = folders[i];
+        if (i == 0)
+            snprintf(want, sizeof want, "mesh: {file: \"%s\"}", mesh + 1);
+        else
+            snprintf(want, sizeof want, "mesh: {file: \"%sm.obj\"}", i == 1 ? "" : "../");
+        CHECK(lc_scene_write_memory(ms, &o, &text, &size, &d) == LC_OK);
+        CHECK_STR_CONTAINS(text, want);
+        free(text);
+    }
+    lc_scene_destroy(ms);
+    unlink(mesh);
+    rmdir(sub);
     CHECK(rmdir(dir) == 0); /* nothing else was left behind */
     lc_scene_destroy(s);
 }
