@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene/fields.h"
+#include "scene/keys.h"
 
 static bool compat_gated(lc_load_ctx *c, const lc_yaml_node *node, const char *path,
                          const char *const *names_249, const char *what)
@@ -54,7 +54,7 @@ static bool parse_points(lc_load_ctx *c, const lc_yaml_node *node, const char *p
 static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                         lc_curve *curve)
 {
-    if (!lc_check_fields(c, map, path, lc_curve_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_curve, ~0u))
         return false;
     char p[LC_DIAG_PATH_MAX];
     const lc_yaml_node *points = lc_yaml_get(map, "points");
@@ -90,14 +90,14 @@ static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *pat
 
 bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc_lamp *lamp)
 {
-    if (!lc_check_fields(c, map, path, lc_lamp_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_lamp, ~0u))
         return false;
     /* Work on a copy so that *lamp is untouched on failure (lc_lamp_apply_sets). */
     lc_lamp *l = malloc(sizeof *l);
     if (!l)
         return lc_fail_nomem(c, map, path);
     *l = *lamp;
-    bool ok = lc_get_fields(c, map, path, lc_lamp_fields, ~0u, l);
+    bool ok = lc_get_keys(c, map, path, lc_keys_lamp, ~0u, l);
     if (ok && l->falloff_type == LC_FALLOFF_INVERSE_COEFFICIENTS && c->compat == LC_COMPAT_249) {
         char p[LC_DIAG_PATH_MAX];
         lc_path_key(p, path, "falloff_type");

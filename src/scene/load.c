@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "core/diag.h"
-#include "scene/fields.h"
+#include "scene/keys.h"
 #include "scene/scene.h"
 #include "scene/values.h"
 
@@ -102,8 +102,8 @@ static int scaled(int resolution, int percentage)
 
 static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_settings *r)
 {
-    bool ok = !map || (lc_check_fields(c, map, "render", lc_render_fields, ~0u) &&
-                       lc_get_fields(c, map, "render", lc_render_fields, ~0u, r));
+    bool ok = !map || (lc_check_key_table(c, map, "render", lc_keys_render, ~0u) &&
+                       lc_get_keys(c, map, "render", lc_keys_render, ~0u, r));
     if (ok && map) {
         const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
         if (n) {
@@ -140,8 +140,8 @@ static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_sett
 
 static bool parse_world(lc_load_ctx *c, const lc_yaml_node *map, lc_world *w)
 {
-    return !map || (lc_check_fields(c, map, "world", lc_world_fields, ~0u) &&
-                    lc_get_fields(c, map, "world", lc_world_fields, ~0u, w));
+    return !map || (lc_check_key_table(c, map, "world", lc_keys_world, ~0u) &&
+                    lc_get_keys(c, map, "world", lc_keys_world, ~0u, w));
 }
 
 /* look_at replaces rotation_euler; giving both is ambiguous. */
@@ -168,8 +168,8 @@ static bool parse_camera(lc_load_ctx *c, const lc_yaml_node *map, lc_scene_camer
 {
     if (!map)
         return true;
-    bool ok = lc_check_fields(c, map, "camera", lc_camera_fields, ~0u) &&
-              lc_get_fields(c, map, "camera", lc_camera_fields, ~0u, cam) &&
+    bool ok = lc_check_key_table(c, map, "camera", lc_keys_camera, ~0u) &&
+              lc_get_keys(c, map, "camera", lc_keys_camera, ~0u, cam) &&
               parse_look_at(c, map, "camera", cam->location, &cam->has_look_at, cam->look_at);
     if (!ok)
         return false;
@@ -208,7 +208,7 @@ static bool parse_unique_name(lc_load_ctx *c, const lc_yaml_node *map, const cha
 static bool parse_material(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                            lc_material *m)
 {
-    return lc_get_fields(c, map, path, lc_material_fields, ~0u, m);
+    return lc_get_keys(c, map, path, lc_keys_material, ~0u, m);
 }
 
 /* A top-level list section ("materials", "objects") of at most `max` items. */
@@ -239,7 +239,7 @@ static bool parse_materials(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s
         char p[LC_DIAG_PATH_MAX];
         lc_path_index(p, "materials", i);
         const lc_yaml_node *map = seq->items[i];
-        if (!lc_check_fields(c, map, p, lc_material_fields, ~0u) ||
+        if (!lc_check_key_table(c, map, p, lc_keys_material, ~0u) ||
             !parse_unique_name(c, map, p, s->material_names, s->material_count, "material",
                                &s->material_names[i]))
             return false;
@@ -373,11 +373,11 @@ static bool parse_primitive(lc_load_ctx *c, const lc_yaml_node *map, const char 
     int kind;
     lc_primitive *q = &mesh->primitive;
     if (!lc_get_enum(c, map, path, "primitive", lc_primitive_names, &kind) ||
-        !lc_check_fields(c, map, path, lc_primitive_fields, 1u << kind))
+        !lc_check_key_table(c, map, path, lc_keys_primitive, 1u << kind))
         return false;
     mesh->source = LC_MESH_PRIMITIVE;
     *q = lc_primitive_default((lc_primitive_type)kind);
-    bool ok = lc_get_fields(c, map, path, lc_primitive_fields, 1u << kind, q);
+    bool ok = lc_get_keys(c, map, path, lc_keys_primitive, 1u << kind, q);
     double vertices = 0;
     switch (q->type) {
     case LC_PRIMITIVE_PLANE:
@@ -429,7 +429,7 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
     const lc_yaml_node *tn;
     int type;
     char p[LC_DIAG_PATH_MAX];
-    if (!lc_check_fields(c, map, path, lc_object_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_object, ~0u))
         return false;
     char **names = malloc((size_t)(s->object_count ? s->object_count : 1) * sizeof *names);
     if (!names)
@@ -445,8 +445,8 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
         return false;
     o->type = (lc_object_type)type;
     /* Keys of the other type are reported as unknown for this one. */
-    const char *own[LC_FIELDS_MAX + 1];
-    lc_field_names(lc_object_fields, 1u << o->type, own);
+    const char *own[LC_KEYS_MAX + 1];
+    lc_key_names(lc_keys_object, 1u << o->type, own);
     for (size_t i = 0; i < map->count; i++) {
         const lc_yaml_node *k = map->items[2 * i];
         bool found = false;
@@ -463,7 +463,7 @@ static bool parse_object(lc_load_ctx *c, const lc_yaml_node *map, const char *pa
     o->scale[0] = o->scale[1] = o->scale[2] = 1.0f;
     o->layers = 1u;
     o->material = -1;
-    if (!lc_get_fields(c, map, path, lc_object_fields, 1u << o->type, o) ||
+    if (!lc_get_keys(c, map, path, lc_keys_object, 1u << o->type, o) ||
         !parse_look_at(c, map, path, o->location, &o->has_look_at, o->look_at))
         return false;
     for (int i = 0; i < 3; i++) {
@@ -536,7 +536,7 @@ static bool parse_header(lc_load_ctx *c, const lc_yaml_node *root)
                        root ? got : "an empty document");
     }
     const lc_yaml_node *fmt, *compat;
-    if (!lc_check_fields(c, root, "", lc_top_fields, ~0u) || !lc_require(c, root, "", "format", &fmt))
+    if (!lc_check_key_table(c, root, "", lc_keys_top, ~0u) || !lc_require(c, root, "", "format", &fmt))
         return false;
     if (fmt->kind != LC_YAML_SCALAR || strcmp(fmt->text, "lucerna/1") != 0) {
         lc_describe(fmt, got, sizeof got);

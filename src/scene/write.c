@@ -1,5 +1,5 @@
 /* The scene writer (lc_scene_write): a loaded scene back to a complete lucerna/1 file, YAML
- * or JSON, every key of every section in the order of the key tables (fields.h), so that
+ * or JSON, every key of every section in the order of the key tables (keys.h), so that
  * loading the output gives the same scene model bit for bit. */
 #define _DEFAULT_SOURCE /* realpath */
 #include <errno.h>
@@ -13,7 +13,7 @@
 
 #include "core/diag.h"
 #include "io/image.h"
-#include "scene/fields.h"
+#include "scene/keys.h"
 #include "scene/scene.h"
 
 /* ---- the output text ---- */
@@ -258,40 +258,40 @@ static void reals(writer *w, const float *v, int n)
 
 /* ---- the sections ---- */
 
-typedef bool (*own_writer)(writer *w, const lc_field *f, const void *base);
+typedef bool (*own_writer)(writer *w, const lc_scene_key *f, const void *base);
 
 /* Writes the entries of `fields` with a bit of `mask`, in table order; entries marked
- * LC_FIELD_OWN_WRITE go to `own`, which returns false to leave the key out. */
-static void write_fields(writer *w, const lc_field *fields, unsigned mask, const void *base,
+ * LC_KEY_OWN_WRITE go to `own`, which returns false to leave the key out. */
+static void write_fields(writer *w, const lc_scene_key *fields, unsigned mask, const void *base,
                          own_writer own)
 {
     emitter *e = &w->e;
-    for (const lc_field *f = fields; f->name && w->status == LC_OK; f++) {
+    for (const lc_scene_key *f = fields; f->name && w->status == LC_OK; f++) {
         if (!(f->mask & mask))
             continue;
         const char *at = (const char *)base + f->offset;
-        if (f->flags & LC_FIELD_OWN_WRITE) {
+        if (f->flags & LC_KEY_OWN_WRITE) {
             own(w, f, base);
             continue;
         }
         key(e, f->name);
         switch (f->kind) {
-        case LC_FIELD_FLOAT:
+        case LC_KEY_FLOAT:
             real_in(w, *(const float *)at, f->range);
             break;
-        case LC_FIELD_FLOAT3:
+        case LC_KEY_FLOAT3:
             reals_in(w, (const float *)at, 3, f->range);
             break;
-        case LC_FIELD_INT:
+        case LC_KEY_INT:
             integer(e, *(const int *)at);
             break;
-        case LC_FIELD_UINT32:
+        case LC_KEY_UINT32:
             integer(e, *(const uint32_t *)at);
             break;
-        case LC_FIELD_BOOL:
+        case LC_KEY_BOOL:
             boolean(e, *(const bool *)at);
             break;
-        case LC_FIELD_ENUM: {
+        case LC_KEY_ENUM: {
             int v = *(const int *)at, i = 0;
             while (f->names[i] && (f->values ? f->values[i] : i) != v)
                 i++;
@@ -301,7 +301,7 @@ static void write_fields(writer *w, const lc_field *fields, unsigned mask, const
                                         f->name, "no name for the value %d", v);
             break;
         }
-        case LC_FIELD_LAYERS: {
+        case LC_KEY_LAYERS: {
             uint32_t layers = *(const uint32_t *)at;
             begin(e, false, true);
             for (int i = 0; i < LC_SCENE_LAYER_COUNT; i++)
@@ -310,15 +310,15 @@ static void write_fields(writer *w, const lc_field *fields, unsigned mask, const
             end(e);
             break;
         }
-        case LC_FIELD_OTHER:
+        case LC_KEY_OTHER:
             break;
         }
     }
 }
 
-/* A section's own key that this file does not know: a new key in fields.c wants its writer
+/* A section's own key that this file does not know: a new key in keys.c wants its writer
  * here (the conversion tests fail loudly rather than drop it). */
-static bool unknown_own(writer *w, const lc_field *f)
+static bool unknown_own(writer *w, const lc_scene_key *f)
 {
     if (w->status == LC_OK)
         w->status = lc_diag_set(w->diag, LC_ERROR_INTERNAL, w->scene->file, 0, 0, f->name,
@@ -326,7 +326,7 @@ static bool unknown_own(writer *w, const lc_field *f)
     return false;
 }
 
-static bool own_camera(writer *w, const lc_field *f, const void *base)
+static bool own_camera(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_scene_camera *cam = base;
     if (!strcmp(f->name, "rotation_euler")) {
@@ -342,7 +342,7 @@ static bool own_camera(writer *w, const lc_field *f, const void *base)
     return unknown_own(w, f);
 }
 
-static bool own_primitive(writer *w, const lc_field *f, const void *base)
+static bool own_primitive(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_primitive *q = base;
     if (!strcmp(f->name, "primitive")) {
@@ -353,7 +353,7 @@ static bool own_primitive(writer *w, const lc_field *f, const void *base)
     return unknown_own(w, f);
 }
 
-static bool own_curve(writer *w, const lc_field *f, const void *base)
+static bool own_curve(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_curve *curve = base;
     emitter *e = &w->e;
@@ -383,13 +383,13 @@ static bool own_curve(writer *w, const lc_field *f, const void *base)
     return true;
 }
 
-static bool own_lamp(writer *w, const lc_field *f, const void *base)
+static bool own_lamp(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_lamp *lamp = base;
     if (!strcmp(f->name, "falloff_curve")) {
         key(&w->e, f->name);
         begin(&w->e, true, false);
-        write_fields(w, lc_curve_fields, ~0u, &lamp->falloff_curve, own_curve);
+        write_fields(w, lc_keys_curve, ~0u, &lamp->falloff_curve, own_curve);
         end(&w->e);
         return true;
     }
@@ -433,7 +433,7 @@ static void write_mesh(writer *w, const lc_object *o)
     switch (m->source) {
     case LC_MESH_PRIMITIVE:
         begin(e, true, true);
-        write_fields(w, lc_primitive_fields, 1u << m->primitive.type, &m->primitive, own_primitive);
+        write_fields(w, lc_keys_primitive, 1u << m->primitive.type, &m->primitive, own_primitive);
         end(e);
         return;
     case LC_MESH_INLINE:
@@ -474,7 +474,7 @@ static void write_mesh(writer *w, const lc_object *o)
     }
 }
 
-static bool own_object(writer *w, const lc_field *f, const void *base)
+static bool own_object(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_object *o = base;
     emitter *e = &w->e;
@@ -496,7 +496,7 @@ static bool own_object(writer *w, const lc_field *f, const void *base)
     } else if (!strcmp(f->name, "lamp")) {
         key(e, f->name);
         begin(e, true, false);
-        write_fields(w, lc_lamp_fields, ~0u, &o->lamp, own_lamp);
+        write_fields(w, lc_keys_lamp, ~0u, &o->lamp, own_lamp);
         end(e);
     } else {
         return unknown_own(w, f);
@@ -505,7 +505,7 @@ static bool own_object(writer *w, const lc_field *f, const void *base)
 }
 
 /* For sections whose keys are all plain (render, world, material). */
-static bool own_none(writer *w, const lc_field *f, const void *base)
+static bool own_none(writer *w, const lc_scene_key *f, const void *base)
 {
     (void)base;
     return unknown_own(w, f);
@@ -516,7 +516,7 @@ static void write_material(writer *w, int i)
     emitter *e = &w->e;
     begin(e, true, false);
     /* The table's first entry is the name, which lives outside lc_material. */
-    const lc_field *f = lc_material_fields;
+    const lc_scene_key *f = lc_keys_material;
     if (!f->name || strcmp(f->name, "name") != 0) {
         unknown_own(w, f);
         return;
@@ -527,7 +527,7 @@ static void write_material(writer *w, int i)
     end(e);
 }
 
-static bool own_top(writer *w, const lc_field *f, const void *base)
+static bool own_top(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_scene *s = base;
     emitter *e = &w->e;
@@ -537,15 +537,15 @@ static bool own_top(writer *w, const lc_field *f, const void *base)
         key(e, f->name), string(e, s->compat == LC_COMPAT_279 ? "2.79" : "2.49");
     } else if (!strcmp(f->name, "render")) {
         key(e, f->name), begin(e, true, false);
-        write_fields(w, lc_render_fields, ~0u, &s->render, own_none);
+        write_fields(w, lc_keys_render, ~0u, &s->render, own_none);
         end(e);
     } else if (!strcmp(f->name, "world")) {
         key(e, f->name), begin(e, true, false);
-        write_fields(w, lc_world_fields, ~0u, &s->world, own_none);
+        write_fields(w, lc_keys_world, ~0u, &s->world, own_none);
         end(e);
     } else if (!strcmp(f->name, "camera")) {
         key(e, f->name), begin(e, true, false);
-        write_fields(w, lc_camera_fields, ~0u, &s->camera, own_camera);
+        write_fields(w, lc_keys_camera, ~0u, &s->camera, own_camera);
         end(e);
     } else if (!strcmp(f->name, "materials")) {
         key(e, f->name), begin(e, false, false);
@@ -556,7 +556,7 @@ static bool own_top(writer *w, const lc_field *f, const void *base)
         key(e, f->name), begin(e, false, false);
         for (int i = 0; i < s->object_count; i++) {
             begin(e, true, false);
-            write_fields(w, lc_object_fields, 1u << s->objects[i].type, &s->objects[i], own_object);
+            write_fields(w, lc_keys_object, 1u << s->objects[i].type, &s->objects[i], own_object);
             end(e);
         }
         end(e);
@@ -603,7 +603,7 @@ static lc_status write_text(const lc_scene *scene, const lc_scene_write_options 
     begin(&w.e, true, false);
     if (!json)
         w.e.level[0].dash = true; /* the first key needs no new line */
-    write_fields(&w, lc_top_fields, ~0u, scene, own_top);
+    write_fields(&w, lc_keys_top, ~0u, scene, own_top);
     end(&w.e);
     puts_(&w.e, "\n");
     free(folder);

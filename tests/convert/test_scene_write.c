@@ -1,5 +1,5 @@
 /* The scene writer's round trip (lc_scene_write, lc_scene_write_memory): random values set
- * with --set on every plain key of every section (the key tables of src/scene/fields.c), a
+ * with --set on every plain key of every section (the key tables of src/scene/keys.c), a
  * random falloff curve and a random inline mesh, arrive in the loaded scene with the exact
  * bits of the float they were written from, survive write → load with the same bits, and a
  * second write gives the same text (YAML and JSON alike). Floats are drawn from random bit
@@ -16,7 +16,7 @@
 
 #include "check.h"
 #include "lucerna/scene.h"
-#include "scene/fields.h"
+#include "scene/keys.h"
 #include "scene/scene.h"
 
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
@@ -67,7 +67,7 @@ static float random_float(lc_range r)
 enum { MAX_SETS = 200, SET_TEXT = 8192 };
 
 typedef struct expected {
-    const lc_field *field;
+    const lc_scene_key *field;
     int section; /* index into the section bases */
     unsigned char bytes[12];
 } expected;
@@ -83,18 +83,18 @@ typedef struct trial {
 /* The sections a --set prefix reaches, and where their struct is in a loaded scene. */
 typedef struct section {
     const char *prefix;
-    const lc_field *fields;
+    const lc_scene_key *fields;
     unsigned mask;
 } section;
 
 static const section sections[] = {
-    {"render.", lc_render_fields, ~0u},
-    {"world.", lc_world_fields, ~0u},
-    {"camera.", lc_camera_fields, ~0u},
-    {"materials.M.", lc_material_fields, ~0u},
-    {"objects.Box.", lc_object_fields, 1u << LC_OBJECT_MESH},
-    {"objects.Lamp.", lc_object_fields, 1u << LC_OBJECT_LAMP},
-    {"objects.Lamp.lamp.", lc_lamp_fields, ~0u},
+    {"render.", lc_keys_render, ~0u},
+    {"world.", lc_keys_world, ~0u},
+    {"camera.", lc_keys_camera, ~0u},
+    {"materials.M.", lc_keys_material, ~0u},
+    {"objects.Box.", lc_keys_object, 1u << LC_OBJECT_MESH},
+    {"objects.Lamp.", lc_keys_object, 1u << LC_OBJECT_LAMP},
+    {"objects.Lamp.lamp.", lc_keys_lamp, ~0u},
 };
 enum { SECTION_COUNT = sizeof sections / sizeof sections[0] };
 
@@ -111,11 +111,11 @@ static const void *section_base(const lc_scene *s, int i)
     }
 }
 
-static size_t field_size(const lc_field *f)
+static size_t field_size(const lc_scene_key *f)
 {
     switch (f->kind) {
-    case LC_FIELD_FLOAT3: return 3 * sizeof(float);
-    case LC_FIELD_BOOL: return sizeof(bool);
+    case LC_KEY_FLOAT3: return 3 * sizeof(float);
+    case LC_KEY_BOOL: return sizeof(bool);
     default: return 4;
     }
 }
@@ -128,7 +128,7 @@ static void add_set(trial *t, const char *fmt, const char *a, const char *b)
 }
 
 /* One random value for a plain field, as --set text, remembered as bytes. */
-static void random_field(trial *t, int si, const lc_field *f)
+static void random_field(trial *t, int si, const lc_scene_key *f)
 {
     char value[256];
     expected *e = &t->want[t->want_count];
@@ -136,13 +136,13 @@ static void random_field(trial *t, int si, const lc_field *f)
     e->section = si;
     memset(e->bytes, 0, sizeof e->bytes);
     switch (f->kind) {
-    case LC_FIELD_FLOAT: {
+    case LC_KEY_FLOAT: {
         float v = random_float(f->range);
         snprintf(value, sizeof value, "%.17g", (double)v);
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_FLOAT3: {
+    case LC_KEY_FLOAT3: {
         float v[3];
         for (int i = 0; i < 3; i++) {
             v[i] = random_float(f->range);
@@ -153,7 +153,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, v, sizeof v);
         break;
     }
-    case LC_FIELD_INT: {
+    case LC_KEY_INT: {
         long long hi = f->hi > f->lo + 4000 ? f->lo + 4000 : f->hi; /* frames stay < 2^28 px */
         int v = (int)(f->lo + (long long)(next_u32() % (uint32_t)(hi - f->lo + 1)));
         if (!strcmp(f->name, "antialiasing_samples"))
@@ -162,19 +162,19 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_UINT32: {
+    case LC_KEY_UINT32: {
         uint32_t v = next_u32();
         snprintf(value, sizeof value, "%u", v);
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_BOOL: {
+    case LC_KEY_BOOL: {
         bool v = next_u32() & 1;
         snprintf(value, sizeof value, "%s", v ? "true" : "false");
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_ENUM: {
+    case LC_KEY_ENUM: {
         int n = 0;
         while (f->names[n])
             n++;
@@ -184,7 +184,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_LAYERS: {
+    case LC_KEY_LAYERS: {
         uint32_t mask = next_u32() & 0xFFFFFu;
         if (!mask)
             mask = 1u << 7;
@@ -196,7 +196,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &mask, sizeof mask);
         break;
     }
-    case LC_FIELD_OTHER:
+    case LC_KEY_OTHER:
         return;
     }
     char key[128];
@@ -221,8 +221,8 @@ static void random_trial(trial *t)
 {
     t->count = t->want_count = 0;
     for (int si = 0; si < SECTION_COUNT; si++)
-        for (const lc_field *f = sections[si].fields; f->name; f++) {
-            if (!(f->mask & sections[si].mask) || f->kind == LC_FIELD_OTHER || next_u32() % 3)
+        for (const lc_scene_key *f = sections[si].fields; f->name; f++) {
+            if (!(f->mask & sections[si].mask) || f->kind == LC_KEY_OTHER || next_u32() % 3)
                 continue;
             /* clip_start < clip_end and a frame of at most 2^28 pixels are checked on the
              * whole: keep those keys within bounds that always hold. */
@@ -275,8 +275,8 @@ static bool same_scene(const lc_scene *a, const lc_scene *b)
     bool same = a->compat == b->compat && a->material_count == b->material_count &&
                 a->object_count == b->object_count;
     for (int si = 0; same && si < SECTION_COUNT; si++)
-        for (const lc_field *f = sections[si].fields; f->name; f++)
-            if ((f->mask & sections[si].mask) && f->kind != LC_FIELD_OTHER)
+        for (const lc_scene_key *f = sections[si].fields; f->name; f++)
+            if ((f->mask & sections[si].mask) && f->kind != LC_KEY_OTHER)
                 same = same && !memcmp((const char *)section_base(a, si) + f->offset,
                                        (const char *)section_base(b, si) + f->offset, field_size(f));
     const lc_curve *ca = &a->objects[1].lamp.falloff_curve, *cb = &b->objects[1].lamp.falloff_curve;

@@ -1,5 +1,5 @@
-/* The key tables of a scene file (fields.h), shared by the loader and the scene writer. */
-#include "scene/fields.h"
+/* The key tables of a scene file (keys.h), shared by the loader and the scene writer. */
+#include "scene/keys.h"
 
 #include <math.h>
 #include <string.h>
@@ -20,18 +20,18 @@ _Static_assert(sizeof(lc_pixel_filter) == sizeof(int) && sizeof(lc_color_managem
 #define POS {0.0, HUGE_VAL, true, false}
 #define CLOSED(lo, hi) {lo, hi, false, false}
 
-#define OWN(key, m) {key, LC_FIELD_OTHER, LC_FIELD_OWN, m, 0, ANY, 0, 0, NULL, NULL}
+#define OWN(key, m) {key, LC_KEY_OTHER, LC_KEY_OWN, m, 0, ANY, 0, 0, NULL, NULL}
 #define FLOAT(key, m, type, member, range) \
-    {key, LC_FIELD_FLOAT, 0, m, offsetof(type, member), range, 0, 0, NULL, NULL}
+    {key, LC_KEY_FLOAT, 0, m, offsetof(type, member), range, 0, 0, NULL, NULL}
 #define FLOAT3(key, m, type, member, range, flags) \
-    {key, LC_FIELD_FLOAT3, flags, m, offsetof(type, member), range, 0, 0, NULL, NULL}
+    {key, LC_KEY_FLOAT3, flags, m, offsetof(type, member), range, 0, 0, NULL, NULL}
 #define INT(key, m, type, member, lo, hi, flags) \
-    {key, LC_FIELD_INT, flags, m, offsetof(type, member), ANY, lo, hi, NULL, NULL}
+    {key, LC_KEY_INT, flags, m, offsetof(type, member), ANY, lo, hi, NULL, NULL}
 #define BOOL(key, m, type, member) \
-    {key, LC_FIELD_BOOL, 0, m, offsetof(type, member), ANY, 0, 0, NULL, NULL}
+    {key, LC_KEY_BOOL, 0, m, offsetof(type, member), ANY, 0, 0, NULL, NULL}
 #define ENUM(key, m, type, member, names, values) \
-    {key, LC_FIELD_ENUM, 0, m, offsetof(type, member), ANY, 0, 0, names, values}
-#define END {NULL, LC_FIELD_OTHER, 0, 0, 0, ANY, 0, 0, NULL, NULL}
+    {key, LC_KEY_ENUM, 0, m, offsetof(type, member), ANY, 0, 0, names, values}
+#define END {NULL, LC_KEY_OTHER, 0, 0, 0, ANY, 0, 0, NULL, NULL}
 #define ALL (~0u)
 
 static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
@@ -61,31 +61,31 @@ static const char *const sample_method_names[] = {"ADAPTIVE_QMC", "CONSTANT_QMC"
 static const int sample_method_values[] = {LC_SHADOW_ADAPTIVE_QMC, LC_SHADOW_CONSTANT_QMC};
 static const int shadow_method_values[] = {LC_SHADOW_NONE, LC_SHADOW_RAY};
 
-const lc_field lc_top_fields[] = {
+const lc_scene_key lc_keys_top[] = {
     OWN("format", ALL), OWN("compat", ALL), OWN("render", ALL), OWN("world", ALL),
     OWN("camera", ALL), OWN("materials", ALL), OWN("objects", ALL), END};
 
 #define R lc_render_settings
-const lc_field lc_render_fields[] = {
+const lc_scene_key lc_keys_render[] = {
     INT("resolution_x", ALL, R, resolution_x, 1, 65536, 0),
     INT("resolution_y", ALL, R, resolution_y, 1, 65536, 0),
     INT("resolution_percentage", ALL, R, resolution_percentage, 1, 100, 0),
     BOOL("use_antialiasing", ALL, R, use_antialiasing),
     /* one of 5, 8, 11, 16: load.c reads it */
-    INT("antialiasing_samples", ALL, R, antialiasing_samples, 5, 16, LC_FIELD_OWN_READ),
+    INT("antialiasing_samples", ALL, R, antialiasing_samples, 5, 16, LC_KEY_OWN_READ),
     ENUM("pixel_filter_type", ALL, R, pixel_filter_type, filter_names, NULL),
     FLOAT("filter_size", ALL, R, filter_size, CLOSED(0.5, 1.5)),
     BOOL("use_shadows", ALL, R, use_shadows),
     BOOL("use_raytrace", ALL, R, use_raytrace),
-    {"layers", LC_FIELD_LAYERS, 0, ALL, offsetof(R, layers), ANY, 0, 0, NULL, NULL},
+    {"layers", LC_KEY_LAYERS, 0, ALL, offsetof(R, layers), ANY, 0, 0, NULL, NULL},
     ENUM("color_management", ALL, R, color_management, color_management_names, NULL),
     FLOAT("dither_intensity", ALL, R, dither_intensity, CLOSED(0, 2)),
-    {"seed", LC_FIELD_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
+    {"seed", LC_KEY_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
     INT("threads", ALL, R, threads, 0, 2147483647LL, 0),
     END};
 #undef R
 
-const lc_field lc_world_fields[] = {
+const lc_scene_key lc_keys_world[] = {
     FLOAT3("horizon_color", ALL, lc_world, horizon_color, NONNEG, 0),
     FLOAT3("zenith_color", ALL, lc_world, zenith_color, NONNEG, 0),
     BOOL("use_sky_blend", ALL, lc_world, use_sky_blend),
@@ -93,7 +93,7 @@ const lc_field lc_world_fields[] = {
     END};
 
 #define C lc_scene_camera
-const lc_field lc_camera_fields[] = {
+const lc_scene_key lc_keys_camera[] = {
     ENUM("type", ALL, C, type, camera_type_names, NULL),
     FLOAT("lens", ALL, C, lens, CLOSED(1, 5000)),
     FLOAT("sensor_width", ALL, C, sensor_width, POS),
@@ -106,13 +106,13 @@ const lc_field lc_camera_fields[] = {
     FLOAT("clip_end", ALL, C, clip_end, POS),
     FLOAT3("location", ALL, C, location, ANY, 0),
     /* not written when look_at replaces it */
-    FLOAT3("rotation_euler", ALL, C, rotation_euler, ANY, LC_FIELD_OWN_WRITE),
+    FLOAT3("rotation_euler", ALL, C, rotation_euler, ANY, LC_KEY_OWN_WRITE),
     OWN("look_at", ALL),
     END};
 #undef C
 
 #define M lc_material
-const lc_field lc_material_fields[] = {
+const lc_scene_key lc_keys_material[] = {
     OWN("name", ALL),
     FLOAT3("diffuse_color", ALL, M, diffuse_color, NONNEG, 0),
     FLOAT("diffuse_intensity", ALL, M, diffuse_intensity, CLOSED(0, 1)),
@@ -144,17 +144,17 @@ const lc_field lc_material_fields[] = {
 #define O lc_object
 #define MESH (1u << LC_OBJECT_MESH)
 #define LAMP (1u << LC_OBJECT_LAMP)
-const lc_field lc_object_fields[] = {
+const lc_scene_key lc_keys_object[] = {
     OWN("name", ALL),
     OWN("type", ALL),
     FLOAT3("location", ALL, O, location, ANY, 0),
-    FLOAT3("rotation_euler", ALL, O, rotation_euler, ANY, LC_FIELD_OWN_WRITE),
+    FLOAT3("rotation_euler", ALL, O, rotation_euler, ANY, LC_KEY_OWN_WRITE),
     /* no component 0: load.c checks */
     FLOAT3("scale", ALL, O, scale, ANY, 0),
     OWN("look_at", ALL),
-    {"layers", LC_FIELD_LAYERS, 0, ALL, offsetof(O, layers), ANY, 0, 0, NULL, NULL},
+    {"layers", LC_KEY_LAYERS, 0, ALL, offsetof(O, layers), ANY, 0, 0, NULL, NULL},
     OWN("material", MESH),
-    {"use_smooth", LC_FIELD_BOOL, 0, MESH, offsetof(O, use_smooth), ANY, 0, 0, NULL, NULL},
+    {"use_smooth", LC_KEY_BOOL, 0, MESH, offsetof(O, use_smooth), ANY, 0, 0, NULL, NULL},
     OWN("mesh", MESH),
     OWN("lamp", LAMP),
     END};
@@ -163,7 +163,7 @@ const lc_field lc_object_fields[] = {
 /* One order that is each primitive's own order (scene-format.md, the primitive table). */
 #define P lc_primitive
 #define PT(t) (1u << LC_PRIMITIVE_##t)
-const lc_field lc_primitive_fields[] = {
+const lc_scene_key lc_keys_primitive[] = {
     OWN("primitive", ALL),
     INT("segments", PT(UV_SPHERE), P, segments, 3, 100000, 0),
     INT("ring_count", PT(UV_SPHERE), P, ring_count, 3, 100000, 0),
@@ -178,7 +178,7 @@ const lc_field lc_primitive_fields[] = {
 #undef P
 
 #define L lc_lamp
-const lc_field lc_lamp_fields[] = {
+const lc_scene_key lc_keys_lamp[] = {
     ENUM("type", ALL, L, type, lamp_type_names, NULL),
     FLOAT3("color", ALL, L, color, NONNEG, 0),
     FLOAT("energy", ALL, L, energy, NONNEG),
@@ -208,50 +208,50 @@ const lc_field lc_lamp_fields[] = {
     END};
 #undef L
 
-const lc_field lc_curve_fields[] = {OWN("points", ALL), OWN("handle_types", ALL),
+const lc_scene_key lc_keys_curve[] = {OWN("points", ALL), OWN("handle_types", ALL),
                                     OWN("extend", ALL), OWN("use_clip", ALL), END};
 
 const char *const lc_inline_mesh_keys[] = {"vertices", "faces", NULL};
 const char *const lc_file_mesh_keys[] = {"file", NULL};
 const char *const lc_any_mesh_keys[] = {"primitive", "vertices", "faces", "file", NULL};
 
-void lc_field_names(const lc_field *fields, unsigned mask, const char **names)
+void lc_key_names(const lc_scene_key *fields, unsigned mask, const char **names)
 {
     int n = 0;
-    for (const lc_field *f = fields; f->name && n < LC_FIELDS_MAX; f++)
+    for (const lc_scene_key *f = fields; f->name && n < LC_KEYS_MAX; f++)
         if (f->mask & mask)
             names[n++] = f->name;
     names[n] = NULL;
 }
 
-bool lc_check_fields(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
-                     const lc_field *fields, unsigned mask)
+bool lc_check_key_table(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                        const lc_scene_key *fields, unsigned mask)
 {
-    const char *names[LC_FIELDS_MAX + 1];
-    lc_field_names(fields, mask, names);
+    const char *names[LC_KEYS_MAX + 1];
+    lc_key_names(fields, mask, names);
     return lc_check_keys(c, map, path, names);
 }
 
-bool lc_get_fields(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
-                   const lc_field *fields, unsigned mask, void *base)
+bool lc_get_keys(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                 const lc_scene_key *fields, unsigned mask, void *base)
 {
     char *b = base;
-    for (const lc_field *f = fields; f->name; f++) {
-        if (!(f->mask & mask) || (f->flags & LC_FIELD_OWN_READ))
+    for (const lc_scene_key *f = fields; f->name; f++) {
+        if (!(f->mask & mask) || (f->flags & LC_KEY_OWN_READ))
             continue;
         void *at = b + f->offset;
         bool ok = true;
         switch (f->kind) {
-        case LC_FIELD_FLOAT:
+        case LC_KEY_FLOAT:
             ok = lc_get_float(c, map, path, f->name, f->range, at);
             break;
-        case LC_FIELD_FLOAT3:
+        case LC_KEY_FLOAT3:
             ok = lc_get_floats(c, map, path, f->name, 3, f->range, at);
             break;
-        case LC_FIELD_INT:
+        case LC_KEY_INT:
             ok = lc_get_int(c, map, path, f->name, f->lo, f->hi, at);
             break;
-        case LC_FIELD_UINT32: {
+        case LC_KEY_UINT32: {
             const lc_yaml_node *v = lc_yaml_get(map, f->name);
             long long x;
             char p[LC_DIAG_PATH_MAX];
@@ -260,20 +260,20 @@ bool lc_get_fields(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                 *(uint32_t *)at = (uint32_t)x;
             break;
         }
-        case LC_FIELD_BOOL:
+        case LC_KEY_BOOL:
             ok = lc_get_bool(c, map, path, f->name, at);
             break;
-        case LC_FIELD_ENUM: {
+        case LC_KEY_ENUM: {
             int i = -1;
             ok = lc_get_enum(c, map, path, f->name, f->names, &i);
             if (ok && i >= 0)
                 *(int *)at = f->values ? f->values[i] : i;
             break;
         }
-        case LC_FIELD_LAYERS:
+        case LC_KEY_LAYERS:
             ok = lc_get_layers(c, map, path, f->name, at);
             break;
-        case LC_FIELD_OTHER:
+        case LC_KEY_OTHER:
             break;
         }
         if (!ok)
