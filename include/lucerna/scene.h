@@ -37,6 +37,13 @@ typedef struct lc_scene lc_scene;
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag);
 
+/* As lc_scene_load; a .blend file (recognised by its bytes, docs/blend.md) gives its scene
+ * named `blend_scene`, or its current scene when that is NULL. A YAML scene with a
+ * non-NULL `blend_scene` is an error. */
+lc_status lc_scene_load_named(const char *path, const char *blend_scene,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag);
+
 /* As lc_scene_load from NUL-terminated text; `name_for_diags` is the file name errors cite
  * and the base of relative mesh file paths (its folder; the current folder if it has no
  * '/'). */
@@ -48,14 +55,6 @@ lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
 lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_for_diags,
                                const char *const *sets, int set_count, lc_scene **out,
                                lc_diag *diag);
-
-/* As lc_scene_load, choosing the scene named `scene_name` in a file that holds several
- * (a .blend, once Lucerna reads them); NULL takes the file's own (active) scene. A Lucerna
- * scene file holds exactly one scene, so for one a non-NULL `scene_name` is LC_ERROR_INVALID
- * ("--scene is for .blend files"). */
-lc_status lc_scene_load_named(const char *path, const char *scene_name,
-                              const char *const *sets, int set_count, lc_scene **out,
-                              lc_diag *diag);
 
 /* Frees a scene; NULL is a no-op. */
 void lc_scene_destroy(lc_scene *scene);

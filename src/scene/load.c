@@ -640,11 +640,16 @@ static lc_status cite_set_position(lc_status st, lc_diag *diag)
     return st;
 }
 
-static lc_status load(const char *data, size_t size, const char *name, const char *const *sets,
-                      int set_count, lc_scene **out, lc_diag *diag)
+static lc_status load(const char *data, size_t size, const char *name, const char *blend_scene,
+                      const char *const *sets, int set_count, lc_scene **out, lc_diag *diag)
 {
     lc_yaml_node *root = NULL;
-    lc_status st = lc_yaml_parse(data, size, name, &root, diag);
+    lc_status st;
+    if (blend_scene) /* .blend files are read by the blend branch's reader */
+        st = lc_diag_set(diag, LC_ERROR_INVALID, name, 0, 0, "",
+                         "--scene %s: only a .blend file has scenes to choose from", blend_scene);
+    else
+        st = lc_yaml_parse(data, size, name, &root, diag);
     if (st != LC_OK)
         return st;
     set_name *names = NULL;
@@ -671,7 +676,7 @@ lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_f
 {
     *out = NULL;
     const char *name = name_for_diags ? name_for_diags : "<string>";
-    return load(data, size, name, sets, set_count, out, diag);
+    return load(data, size, name, NULL, sets, set_count, out, diag);
 }
 
 lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
@@ -684,6 +689,13 @@ lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
 
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag)
+{
+    return lc_scene_load_named(path, NULL, sets, set_count, out, diag);
+}
+
+lc_status lc_scene_load_named(const char *path, const char *blend_scene,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag)
 {
     *out = NULL;
     errno = 0;
@@ -723,7 +735,7 @@ lc_status lc_scene_load(const char *path, const char *const *sets, int set_count
     if (!data)
         return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, "", "out of memory");
     if (st == LC_OK)
-        st = load(data, size, path, sets, set_count, out, diag);
+        st = load(data, size, path, blend_scene, sets, set_count, out, diag);
     free(data);
     return st;
 }
@@ -786,17 +798,4 @@ const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name)
         if (scene->objects[i].type == LC_OBJECT_LAMP && !strcmp(scene->objects[i].name, name))
             return &scene->objects[i].lamp;
     return NULL;
-}
-
-lc_status lc_scene_load_named(const char *path, const char *scene_name,
-                              const char *const *sets, int set_count, lc_scene **out,
-                              lc_diag *diag)
-{
-    *out = NULL;
-    if (scene_name)
-        return lc_diag_set(diag, LC_ERROR_INVALID, path, 0, 0, "",
-                           "expected a .blend file for --scene \"%s\"; a Lucerna scene file "
-                           "holds one scene",
-                           scene_name);
-    return lc_scene_load(path, sets, set_count, out, diag);
 }

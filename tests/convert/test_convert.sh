@@ -175,7 +175,7 @@ run convert no-such-scene.yaml -o out.yaml
 expect_rc 2 "convert a missing scene"
 run convert "$LAMPS" -o out.yaml --scene Scene.001
 expect_rc 2 "--scene with a YAML scene"
-err_has "expected a .blend file for --scene" "--scene with a YAML scene"
+err_has "--scene Scene.001: only a .blend file has scenes to choose from" "--scene with a YAML scene"
 if [ -z "$(ls -A .)" ]; then ok; else bad "bad input left files: $(ls -A .)"; fi
 
 # ---- unwritable output: exit 1, nothing left behind ----
