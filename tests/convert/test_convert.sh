@@ -78,6 +78,35 @@ for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-* "$SRC"/tests
     rm -f conv/*.pfm
 done
 
+# ---- .blend fixtures (tests/blend/data, once the .blend reader is in): a file that loads
+# converts and renders bit-identically, and its conversion converts to itself; a file that
+# does not load (a lamp type or a feature not built yet, a corrupt file) fails convert the
+# same way, exit 2, with nothing written ----
+BLENDS=0
+for f in "$SRC"/tests/blend/data/*.blend; do
+    [ -e "$f" ] || continue
+    BLENDS=$((BLENDS + 1))
+    b=$(basename "$f")
+    if "$CLI" info "$f" >/dev/null 2>&1; then
+        run convert "$f" -o "conv/$b.yaml"
+        expect_rc 0 "convert $b"
+        run convert "conv/$b.yaml" -o "conv/$b.again.yaml"
+        expect_rc 0 "convert the conversion of $b"
+        body "conv/$b.yaml" >"$T/body1"
+        body "conv/$b.again.yaml" >"$T/body2"
+        same_file "$T/body1" "$T/body2" "$b: converting the conversion is idempotent"
+        if render_pfm "$f" "conv/$b.src.pfm" && render_pfm "conv/$b.yaml" "conv/$b.out.pfm"; then ok; else
+            bad "$b: render failed: $(cat "$T/render_err")"; fi
+        same_file "conv/$b.src.pfm" "conv/$b.out.pfm" "$b: the render of the conversion is bit-identical"
+        rm -f conv/*.pfm
+    else
+        run convert "$f" -o "conv/$b.yaml"
+        expect_rc 2 "convert $b, which does not load"
+        [ ! -e "conv/$b.yaml" ] && ok || bad "convert $b wrote a file though it does not load"
+    fi
+done
+echo "convert: $BLENDS .blend fixtures"
+
 # ---- --set is applied before converting ----
 LAMPS=$SRC/examples/lamp-options.yaml
 run convert "$LAMPS" -o set.yaml --set render.resolution_x=123 --set 'camera.lens=50.5' \
