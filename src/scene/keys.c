@@ -37,6 +37,7 @@ _Static_assert(sizeof(lc_pixel_filter) == sizeof(int) && sizeof(lc_color_managem
 static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
                                            "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
 static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
+static const char *const shadow_culling_names[] = {"ON", "OFF", "VERIFY", NULL};
 static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
 static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
 static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
@@ -82,6 +83,7 @@ const lc_scene_key lc_keys_render[] = {
     FLOAT("dither_intensity", ALL, R, dither_intensity, CLOSED(0, 2)),
     {"seed", LC_KEY_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
     INT("threads", ALL, R, threads, 0, 2147483647LL, 0),
+    ENUM("shadow_culling", ALL, R, shadow_culling, shadow_culling_names, NULL),
     END};
 #undef R
 
