@@ -6,6 +6,12 @@ set -eu
 PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
 PACKAGES="$PACKAGES clang libclang-rt-14-dev"
+# Python 3 and NumPy for python/ and its tests; man-db and groff for the man page test.
+PACKAGES="$PACKAGES python3 python3-numpy man-db groff-base"
+# `scripts/setup.sh --deb`: also what `make deb` and `make deb-check` need.
+if [ "${1:-}" = "--deb" ]; then
+  PACKAGES="$PACKAGES debhelper dh-python dpkg-dev lintian fakeroot"
+fi
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
