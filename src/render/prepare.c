@@ -104,7 +104,10 @@ static lc_status build_mesh(const lc_scene *scene, int index, lc_render_mesh *rm
         st = lc_render_object_matrix(obj->location, obj->rotation_euler, obj->scale,
                                      obj->has_look_at, obj->look_at, &m, diag);
     if (st == LC_OK)
-        st = lc_mesh_finalize(&rm->mesh, &m, obj->use_smooth, diag);
+        st = lc_mesh_finalize_normals(&rm->mesh, &m, obj->use_smooth,
+                                      scene->compat == LC_COMPAT_279 ? LC_MESH_NORMALS_STORED
+                                                                     : LC_MESH_NORMALS_RENDER_SPACE,
+                                      diag);
     if (st == LC_OK)
         st = check_coordinate_range(&rm->mesh, diag);
     if (st != LC_OK) {
@@ -162,6 +165,7 @@ lc_status lc_render_triangle_counts(const lc_scene *scene, uint64_t *counts, lc_
 
 void lc_render_state_free(lc_render_state *state)
 {
+    lc_shaft_destroy(state->shaft);
     lc_accel_destroy(state->accel);
     for (int i = 0; i < state->mesh_count; i++)
         lc_mesh_free(&state->meshes[i].mesh);
@@ -222,6 +226,17 @@ static lc_status check_memory(const lc_scene *scene, uint64_t extra_faces, uint6
         }
     }
     return LC_OK;
+}
+
+lc_accel_mesh *lc_render_accel_meshes(const lc_render_state *state)
+{
+    lc_accel_mesh *am = calloc((size_t)(state->mesh_count ? state->mesh_count : 1), sizeof *am);
+    for (int i = 0; am && i < state->mesh_count; i++) {
+        am[i].mesh = &state->meshes[i].mesh;
+        am[i].layer_mask = state->meshes[i].object->layers;
+        am[i].casts_shadows = state->meshes[i].material->use_cast_shadows;
+    }
+    return am;
 }
 
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag)
@@ -289,15 +304,10 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
         }
     }
 
-    lc_accel_mesh *am = calloc((size_t)(state->mesh_count ? state->mesh_count : 1), sizeof *am);
+    lc_accel_mesh *am = lc_render_accel_meshes(state);
     if (!am) {
         lc_render_state_free(state);
         return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    }
-    for (int i = 0; i < state->mesh_count; i++) {
-        am[i].mesh = &state->meshes[i].mesh;
-        am[i].layer_mask = state->meshes[i].object->layers;
-        am[i].casts_shadows = state->meshes[i].material->use_cast_shadows;
     }
     st = lc_accel_create(am, (uint32_t)state->mesh_count, &state->accel, diag);
     free(am);
