@@ -7,17 +7,19 @@
 #include <string.h>
 
 #include "core/diag.h"
+#include "scene/anim.h"
 #include "scene/scene.h"
 #include "scene/values.h"
 
 enum { LC_SCENE_FILE_MAX = 1 << 30, LC_SCENE_MESH_MAX_VERTICES = 1 << 24 };
 
 static const char *const top_keys[] = {"format", "compat", "render", "world", "camera",
-                                       "materials", "objects", NULL};
+                                       "materials", "objects", "animation", NULL};
 static const char *const render_keys[] = {
     "resolution_x", "resolution_y", "resolution_percentage", "use_antialiasing",
     "antialiasing_samples", "pixel_filter_type", "filter_size", "use_shadows", "use_raytrace",
-    "layers", "color_management", "dither_intensity", "seed", "threads", NULL};
+    "layers", "color_management", "dither_intensity", "seed", "threads", "frame_start",
+    "frame_end", "frame_step", "frame_current", NULL};
 static const char *const world_keys[] = {"horizon_color", "zenith_color", "use_sky_blend",
                                          "ambient_color", NULL};
 static const char *const camera_keys[] = {
@@ -112,6 +114,7 @@ static void render_defaults(lc_render_settings *r, lc_compat compat)
     r->use_raytrace = true;
     r->layers = 1u;
     r->color_management = new ? LC_COLOR_MANAGEMENT_SRGB : LC_COLOR_MANAGEMENT_NONE;
+    lc_frame_defaults(r);
 }
 
 static void world_defaults(lc_world *w, lc_compat compat)
@@ -174,7 +177,8 @@ static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_sett
                lc_get_enum(c, map, "render", "color_management", color_management_names, &cm) &&
                lc_get_float(c, map, "render", "dither_intensity", closed(0, 2),
                             &r->dither_intensity) &&
-               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads));
+               lc_get_int(c, map, "render", "threads", 0, 2147483647LL, &r->threads) &&
+               lc_parse_frame_keys(c, map, r));
     if (ok && map) {
         const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
         if (n) {
@@ -706,6 +710,7 @@ void lc_scene_destroy(lc_scene *s)
         free(o->mesh.file);
     }
     free(s->objects);
+    lc_anim_free(s->anim);
     free(s->file);
     free(s->folder);
     free(s);
@@ -752,7 +757,8 @@ static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *nam
         !parse_world(c, section(root, "world"), &s->world) ||
         !parse_camera(c, section(root, "camera"), &s->camera) ||
         !parse_materials(c, section(root, "materials"), s) ||
-        !parse_objects(c, section(root, "objects"), s, s->folder)) {
+        !parse_objects(c, section(root, "objects"), s, s->folder) ||
+        !lc_parse_animation(c, section(root, "animation"), s)) {
         lc_scene_destroy(s);
         return c->status;
     }

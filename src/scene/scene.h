@@ -44,6 +44,7 @@ typedef struct lc_render_settings {
     float dither_intensity;         /* 0 … 2 */
     uint32_t seed;
     int threads;                    /* 0 = all cores */
+    int frame_start, frame_end, frame_step, frame_current; /* anim.c */
 } lc_render_settings;
 
 typedef struct lc_world {
@@ -117,6 +118,8 @@ typedef struct lc_object {
     lc_lamp lamp;
 } lc_object;
 
+typedef struct lc_anim lc_anim; /* anim.c */
+
 struct lc_scene {
     lc_compat compat;
     char *file;                     /* the name errors cite (the scene path as given) */
@@ -130,6 +133,7 @@ struct lc_scene {
     lc_material default_material;   /* for meshes without a material */
     int object_count;
     lc_object *objects;
+    lc_anim *anim;                  /* NULL without an `animation` section */
 };
 
 #endif

@@ -177,7 +177,7 @@ bool lc_scalar_number(const lc_yaml_node *node, double *out)
     return true;
 }
 
-static void range_text(lc_range r, char *out, size_t size)
+void lc_range_text(lc_range r, char *out, size_t size)
 {
     bool has_lo = isfinite(r.lo), has_hi = isfinite(r.hi);
     if (has_lo && has_hi && !r.lo_open && !r.hi_open)
@@ -198,7 +198,7 @@ bool lc_read_float(lc_load_ctx *c, const lc_yaml_node *node, const char *path, l
 {
     char got[320], rt[96];
     double v;
-    range_text(range, rt, sizeof rt);
+    lc_range_text(range, rt, sizeof rt);
     if (!lc_scalar_number(node, &v)) {
         lc_describe(node, got, sizeof got);
         return lc_fail(c, node, path, "expected a number%s; got %s", rt, got);
@@ -307,7 +307,7 @@ bool lc_read_floats(lc_load_ctx *c, const lc_yaml_node *node, const char *path, 
     char got[320], rt[96];
     if (!node || node->kind != LC_YAML_SEQUENCE || node->count != (size_t)n) {
         lc_describe(node, got, sizeof got);
-        range_text(range, rt, sizeof rt);
+        lc_range_text(range, rt, sizeof rt);
         return lc_fail(c, node, path, "expected a list of %d numbers%s; got %s", n,
                        range.lo == -HUGE_VAL && range.hi == HUGE_VAL ? "" : rt, got);
     }

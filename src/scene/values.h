@@ -25,6 +25,9 @@ typedef struct lc_range {
 
 extern const lc_range LC_RANGE_ANY, LC_RANGE_NONNEG, LC_RANGE_POS, LC_RANGE_UNIT;
 
+/* " in 0..1", " >= 0", " > 0 and <= 5", or "" for no bound: the range as errors state it. */
+void lc_range_text(lc_range r, char *out, size_t size);
+
 /* "parent.key" (or "key" when parent is empty) into out[LC_DIAG_PATH_MAX]. */
 void lc_path_key(char *out, const char *parent, const char *key);
 /* "parent[index]". */

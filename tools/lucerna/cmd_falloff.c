@@ -5,6 +5,7 @@
 
 #include "args.h"
 #include "cli.h"
+#include "lucerna/anim.h"
 #include "lucerna/lamp.h"
 #include "lucerna/scene.h"
 #include "plot.h"
@@ -22,6 +23,7 @@ static const char falloff_help[] =
     "variants, a preset) each adds the columns \"visibility (LABEL)\" and \"intensity (LABEL)\".\n"
     "\n"
     "  SCENE --lamp NAME   the lamp object NAME of a scene file; repeat --lamp for several\n"
+    "  --frame N           with SCENE: the lamps as animated at frame N\n"
     "  --compat V          without a scene: the default lamp of Blender 2.49 (default) or 2.79\n"
     "  --set KEY=VALUE     override a value; without a scene KEY is a lamp key\n"
     "                      (--set distance=10, --set falloff_type=INVERSE_SQUARE,\n"
@@ -298,6 +300,7 @@ int lc_cli_falloff(int argc, char **argv)
     const char *plot_path = NULL, *size_text = NULL, *title_text = NULL, *preset = NULL;
     const char *sets[MAX_SETS], *lamp_names[MAX_LAMPS], *variant_args[MAX_VARIANTS];
     int set_count = 0, lamp_count = 0, variant_count = 0;
+    const char *frame_text = NULL; /* --frame N: the lamps as animated at frame N */
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -315,6 +318,7 @@ int lc_cli_falloff(int argc, char **argv)
                             : !strcmp(a, "--plot-size") ? &size_text
                             : !strcmp(a, "--title")     ? &title_text
                             : !strcmp(a, "--preset")    ? &preset
+                            : !strcmp(a, "--frame")     ? &frame_text
                                                         : NULL;
         /* Repeatable options: their list, its length and its limit. */
         const char **list = !strcmp(a, "--set")       ? sets
@@ -430,6 +434,15 @@ int lc_cli_falloff(int argc, char **argv)
 
     if (scene_path) {
         if (lc_scene_load(scene_path, sets, set_count, &scene, &diag) != LC_OK) {
+            status = print_diag(&diag);
+            goto done;
+        }
+        long frame;
+        if (frame_text && !lc_cli_parse_int(frame_text, "--frame", -1048574, 1048574, &frame)) {
+            status = 2;
+            goto done;
+        }
+        if (frame_text && lc_scene_set_frame(scene, (int)frame, &diag) != LC_OK) {
             status = print_diag(&diag);
             goto done;
         }

@@ -10,13 +10,15 @@
 
 #include "args.h"
 #include "cli.h"
+#include "frames.h"
 #include "lucerna/render.h"
 #include "lucerna/scene.h"
 
 static const char render_help[] =
     "usage: lucerna render SCENE [-o OUT] [--depth 8|16] [--set KEY=VALUE]... [--threads N]\n"
     "                      [--region X0 Y0 X1 Y1] [--progress auto|bar|lines|none] [--stats FILE|-]\n"
-    "                      [--save-partial]\n"
+    "                      [--save-partial] [--frames A-B[:STEP] | --frame N] [--no-overwrite]\n"
+    "                      [--placeholders] [--tile I/N]\n"
     "\n"
     "Renders SCENE (YAML or JSON, format lucerna/1) to an image.\n"
     "\n"
@@ -29,6 +31,15 @@ static const char render_help[] =
     "  --stats FILE|-    write work counts and timings as JSON\n"
     "  --save-partial    when interrupted (SIGINT, SIGTERM), still write the finished tiles\n"
     "                    (the others transparent black); the exit status stays 1\n"
+    "  --frames A-B[:STEP], --frame N  render these frames (default: the scene's frame_start\n"
+    "                    to frame_end when it is animated); OUT names each frame as Blender\n"
+    "                    does: the last run of # is the frame number, zero-padded, else 4\n"
+    "                    digits go before the extension (out.png -> out0001.png)\n"
+    "  --no-overwrite    skip frames whose output exists\n"
+    "  --placeholders    create an empty output file before rendering a frame (several\n"
+    "                    machines sharing a range skip each other's frames with --no-overwrite)\n"
+    "  --tile I/N        only tile I of N of a fixed grid, with a signature file OUT.tile for\n"
+    "                    'lucerna merge'\n"
     "\n"
     "Exit status: 0 done, 1 rendering or writing failed, 2 bad command line or scene.\n";
 
@@ -153,6 +164,7 @@ int lc_cli_render(int argc, char **argv)
     long depth = 8, threads = -1;
     lc_render_options options;
     lc_render_options_init(&options);
+    lc_cli_frames frames = {0};
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -161,6 +173,11 @@ int lc_cli_render(int argc, char **argv)
             fputs(render_help, stdout);
             return 0;
         }
+        int ours = lc_cli_frames_option(&frames, argc, argv, &i);
+        if (ours == 2)
+            return 2;
+        if (ours)
+            continue;
         if (!strcmp(a, "--save-partial")) {
             options.keep_partial = true;
             continue;
@@ -254,6 +271,16 @@ int lc_cli_render(int argc, char **argv)
     if (progress.mode != PROGRESS_NONE) {
         options.progress = on_progress;
         options.progress_ctx = &progress;
+    }
+
+    if (lc_cli_frames_wanted(&frames, scene)) {
+        if (progress.mode == PROGRESS_LINES)
+            options.progress = NULL;
+        int rc = lc_cli_render_frames(scene, scene_path, sets, set_count, &options, &frames, out_path,
+                                      (int)depth, progress.mode == PROGRESS_LINES);
+        lc_scene_destroy(scene);
+        free(default_out);
+        return rc;
     }
 
     lc_image *image = NULL;
