@@ -5,6 +5,8 @@ set -eu
 PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
 PACKAGES="$PACKAGES clang libclang-rt-14-dev"
+# Slurm and munge: the farm's end-to-end test (tests/farm/test_slurm.sh) runs a one-node Slurm.
+PACKAGES="$PACKAGES slurm-wlm munge"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
