@@ -10,6 +10,7 @@
 
 #include "core/diag.h"
 #include "lucerna/anim.h"
+#include "scene/fields.h"
 
 typedef struct lc_anim_channel {
     lc_fcurve curve;
@@ -38,76 +39,19 @@ static const char *const fcurve_keys[] = {"data_path", "index", "extrapolation",
 static const char *const keyframe_keys[] = {"co", "handle_left", "handle_right", "interpolation",
                                             "handle_left_type", "handle_right_type", NULL};
 
-/* A value Lucerna renders: its data path, offset in the ID's struct, component count, range
- * (the loader's, scene-format.md). */
-typedef struct channel_def {
-    const char *data_path;
-    size_t offset;
-    int n;
-    lc_range range;
-} channel_def;
+/* The values Lucerna renders for each ID type: the float and float[3] keys of the section's
+ * field table (fields.c), whose offsets and ranges the channel uses. */
+static const lc_field *const id_fields[] = {lc_object_fields, lc_lamp_fields, lc_material_fields,
+                                            lc_camera_fields, lc_world_fields};
 
-#define R_ANY {-HUGE_VAL, HUGE_VAL, false, false}
-#define R_NONNEG {0, HUGE_VAL, false, false}
-#define R_POS {0, HUGE_VAL, true, false}
-#define R_CLOSED(a, b) {a, b, false, false}
-
-static const channel_def object_channels[] = {
-    {"location", offsetof(lc_object, location), 3, R_ANY},
-    {"rotation_euler", offsetof(lc_object, rotation_euler), 3, R_ANY},
-    {"scale", offsetof(lc_object, scale), 3, R_ANY},
-    {NULL, 0, 0, R_ANY}};
-static const channel_def lamp_channels[] = {
-    {"color", offsetof(lc_lamp, color), 3, R_NONNEG},
-    {"energy", offsetof(lc_lamp, energy), 1, R_NONNEG},
-    {"distance", offsetof(lc_lamp, distance), 1, R_POS},
-    {"linear_attenuation", offsetof(lc_lamp, linear_attenuation), 1, R_CLOSED(0, 1)},
-    {"quadratic_attenuation", offsetof(lc_lamp, quadratic_attenuation), 1, R_CLOSED(0, 1)},
-    {"constant_coefficient", offsetof(lc_lamp, constant_coefficient), 1, R_NONNEG},
-    {"linear_coefficient", offsetof(lc_lamp, linear_coefficient), 1, R_NONNEG},
-    {"quadratic_coefficient", offsetof(lc_lamp, quadratic_coefficient), 1, R_NONNEG},
-    {"shadow_soft_size", offsetof(lc_lamp, shadow_soft_size), 1, R_CLOSED(0, 100)},
-    {"shadow_adaptive_threshold", offsetof(lc_lamp, shadow_adaptive_threshold), 1, R_CLOSED(0, 1)},
-    {"shadow_color", offsetof(lc_lamp, shadow_color), 3, R_NONNEG},
-    {NULL, 0, 0, R_ANY}};
-static const channel_def material_channels[] = {
-    {"diffuse_color", offsetof(lc_material, diffuse_color), 3, R_NONNEG},
-    {"diffuse_intensity", offsetof(lc_material, diffuse_intensity), 1, R_CLOSED(0, 1)},
-    {"roughness", offsetof(lc_material, roughness), 1, R_CLOSED(0, 3.14)},
-    {"diffuse_toon_size", offsetof(lc_material, diffuse_toon_size), 1, R_CLOSED(0, 3.14)},
-    {"diffuse_toon_smooth", offsetof(lc_material, diffuse_toon_smooth), 1, R_CLOSED(0, 1)},
-    {"darkness", offsetof(lc_material, darkness), 1, R_CLOSED(0, 2)},
-    {"diffuse_fresnel", offsetof(lc_material, diffuse_fresnel), 1, R_CLOSED(0, 5)},
-    {"diffuse_fresnel_factor", offsetof(lc_material, diffuse_fresnel_factor), 1, R_CLOSED(0, 5)},
-    {"specular_color", offsetof(lc_material, specular_color), 3, R_NONNEG},
-    {"specular_intensity", offsetof(lc_material, specular_intensity), 1, R_CLOSED(0, 2)},
-    {"specular_ior", offsetof(lc_material, specular_ior), 1, R_CLOSED(1, 10)},
-    {"specular_toon_size", offsetof(lc_material, specular_toon_size), 1, R_CLOSED(0, 1.53)},
-    {"specular_toon_smooth", offsetof(lc_material, specular_toon_smooth), 1, R_CLOSED(0, 1)},
-    {"specular_slope", offsetof(lc_material, specular_slope), 1, R_CLOSED(0, 0.4)},
-    {"ambient", offsetof(lc_material, ambient), 1, R_CLOSED(0, 1)},
-    {"emit", offsetof(lc_material, emit), 1, R_NONNEG},
-    {NULL, 0, 0, R_ANY}};
-static const channel_def camera_channels[] = {
-    {"lens", offsetof(lc_scene_camera, lens), 1, R_CLOSED(1, 5000)},
-    {"sensor_width", offsetof(lc_scene_camera, sensor_width), 1, R_POS},
-    {"sensor_height", offsetof(lc_scene_camera, sensor_height), 1, R_POS},
-    {"ortho_scale", offsetof(lc_scene_camera, ortho_scale), 1, R_POS},
-    {"shift_x", offsetof(lc_scene_camera, shift_x), 1, R_ANY},
-    {"shift_y", offsetof(lc_scene_camera, shift_y), 1, R_ANY},
-    {"clip_start", offsetof(lc_scene_camera, clip_start), 1, R_POS},
-    {"clip_end", offsetof(lc_scene_camera, clip_end), 1, R_POS},
-    {"location", offsetof(lc_scene_camera, location), 3, R_ANY},
-    {"rotation_euler", offsetof(lc_scene_camera, rotation_euler), 3, R_ANY},
-    {NULL, 0, 0, R_ANY}};
-static const channel_def world_channels[] = {
-    {"horizon_color", offsetof(lc_world, horizon_color), 3, R_NONNEG},
-    {"zenith_color", offsetof(lc_world, zenith_color), 3, R_NONNEG},
-    {"ambient_color", offsetof(lc_world, ambient_color), 3, R_NONNEG},
-    {NULL, 0, 0, R_ANY}};
-static const channel_def *const channel_tables[] = {object_channels, lamp_channels,
-                                                    material_channels, camera_channels,
-                                                    world_channels};
+static const lc_field *find_channel(int root, const char *data_path)
+{
+    for (const lc_field *f = id_fields[root]; f->name; f++)
+        if (!strcmp(f->name, data_path) && !(f->flags & LC_FIELD_OWN_READ) &&
+            (f->kind == LC_FIELD_FLOAT || f->kind == LC_FIELD_FLOAT3))
+            return f;
+    return NULL;
+}
 
 void lc_frame_defaults(lc_render_settings *r)
 {
@@ -117,14 +61,8 @@ void lc_frame_defaults(lc_render_settings *r)
     r->frame_current = 1;
 }
 
-bool lc_parse_frame_keys(lc_load_ctx *c, const lc_yaml_node *map, lc_render_settings *r)
+bool lc_check_frame_range(lc_load_ctx *c, const lc_yaml_node *map, const lc_render_settings *r)
 {
-    if (!(lc_get_int(c, map, "render", "frame_start", 0, LC_FRAME_MAX, &r->frame_start) &&
-          lc_get_int(c, map, "render", "frame_end", 0, LC_FRAME_MAX, &r->frame_end) &&
-          lc_get_int(c, map, "render", "frame_step", 1, LC_FRAME_MAX, &r->frame_step) &&
-          lc_get_int(c, map, "render", "frame_current", -LC_FRAME_MAX, LC_FRAME_MAX,
-                     &r->frame_current)))
-        return false;
     if (r->frame_end < r->frame_start) {
         const lc_yaml_node *at = lc_yaml_get(map, "frame_end");
         return lc_fail(c, at ? at : map, "render.frame_end",
@@ -279,14 +217,12 @@ static bool parse_fcurve(lc_load_ctx *c, lc_anim *a, const lc_yaml_node *map, co
         return false;
     }
     const lc_yaml_node *driver = lc_yaml_get(map, "driver"), *mods = lc_yaml_get(map, "modifiers");
-    const channel_def *def = channel_tables[root];
-    while (def->data_path && strcmp(def->data_path, data_path))
-        def++;
+    const lc_field *def = find_channel(root, data_path);
     bool ok = true;
     if (driver && !lc_yaml_is_null(driver)) {
         ok = warn(c, a, map, path, "%s: drivers are not supported; the channel is ignored", ch.name);
         def = NULL;
-    } else if (!def->data_path || index >= def->n) {
+    } else if (!def || index >= (def->kind == LC_FIELD_FLOAT3 ? 3 : 1)) {
         ok = warn(c, a, map, path, "%s: not a value Lucerna renders; the channel is ignored", ch.name);
         def = NULL;
     } else if (mods && !lc_yaml_is_null(mods) && !(mods->kind == LC_YAML_SEQUENCE && mods->count == 0)) {
