@@ -61,17 +61,6 @@ void lc_frame_defaults(lc_render_settings *r)
     r->frame_current = 1;
 }
 
-bool lc_check_frame_range(lc_load_ctx *c, const lc_yaml_node *map, const lc_render_settings *r)
-{
-    if (r->frame_end < r->frame_start) {
-        const lc_yaml_node *at = lc_yaml_get(map, "frame_end");
-        return lc_fail(c, at ? at : map, "render.frame_end",
-                       "expected a frame_end >= frame_start (%d); got %d", r->frame_start,
-                       r->frame_end);
-    }
-    return true;
-}
-
 void lc_anim_free(lc_anim *a)
 {
     if (!a)

@@ -11,8 +11,6 @@ enum { LC_FRAME_MAX = 1048574 }; /* Blender's MAXFRAME */
 
 /* Blender's defaults: frame_start 1, frame_end 250, frame_step 1, frame_current 1. */
 void lc_frame_defaults(lc_render_settings *r);
-/* After the render keys of `map` (not NULL) are read: frame_end >= frame_start. */
-bool lc_check_frame_range(lc_load_ctx *c, const lc_yaml_node *map, const lc_render_settings *r);
 
 /* The `animation` section (NULL: none) of a scene whose other sections are parsed; sets
  * s->anim and evaluates it at frame_current. */

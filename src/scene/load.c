@@ -105,8 +105,7 @@ static int scaled(int resolution, int percentage)
 static bool parse_render(lc_load_ctx *c, const lc_yaml_node *map, lc_render_settings *r)
 {
     bool ok = !map || (lc_check_fields(c, map, "render", lc_render_fields, ~0u) &&
-                       lc_get_fields(c, map, "render", lc_render_fields, ~0u, r) &&
-                       lc_check_frame_range(c, map, r));
+                       lc_get_fields(c, map, "render", lc_render_fields, ~0u, r));
     if (ok && map) {
         const lc_yaml_node *n = lc_yaml_get(map, "antialiasing_samples");
         if (n) {

@@ -13,6 +13,7 @@
 
 #include "core/diag.h"
 #include "io/image.h"
+#include "lucerna/anim.h"
 #include "scene/fields.h"
 #include "scene/scene.h"
 
@@ -552,6 +553,10 @@ static bool own_top(writer *w, const lc_field *f, const void *base)
             end(e);
         }
         end(e);
+    } else if (!strcmp(f->name, "animation")) {
+        /* Not written yet (docs/animation.md): an animated scene is refused, not flattened. */
+        if (lc_scene_is_animated(s))
+            return unknown_own(w, f);
     } else {
         return unknown_own(w, f);
     }

@@ -216,7 +216,8 @@ int lc_cli_render_frames(lc_scene *scene, const char *scene_path, const char *co
         fprintf(stderr, "%s\n", lc_scene_warning(scene, i));
     int start, end, step, current;
     lc_scene_frame_range(scene, &start, &end, &step, &current);
-    long first = start, last = end, by = step;
+    long first = start, last = end < start ? start : end, by = step; /* Blender moves an end
+                                                                      before the start to it */
     bool naming = f->has_range || lc_scene_is_animated(scene);
     if (f->has_range) {
         first = f->first;
