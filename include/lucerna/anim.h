@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna — frames and animation of a loaded scene (docs/animation.md).
  *
  * A scene's `render` section has Blender's frame range (frame_start, frame_end, frame_step,

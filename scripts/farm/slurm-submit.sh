@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Submits a Lucerna render to Slurm as a job array (docs/farm.md).
 #
 #   slurm-submit.sh [OPTIONS] --frames A-B[:STEP] SCENE OUT            one task per frame (or chunk)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Frames and animation (anim.h, include/lucerna/anim.h, docs/animation.md): the `animation`
  * section's F-Curves, each resolved to the scene value it drives, evaluated per frame. */
 #include "scene/anim.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The loader's side of frames and animation (anim.c): the frame keys of `render` and the
  * `animation` section, parsed into channels that point at the scene's values. */
 #ifndef LC_SCENE_ANIM_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* F-Curve evaluation (fcurve.h). */
 #include "scene/fcurve.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* F-Curves as Blender 2.5x–2.79 evaluates them (docs/animation.md): keyframes with a centre
  * `co` and two handles, the segment after a keyframe interpolated by that keyframe's
  * CONSTANT, LINEAR or BEZIER mode, CONSTANT or LINEAR extrapolation outside the keys. A

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The key tables of a scene file (fields.h), shared by the loader and the scene writer. */
 #include "scene/fields.h"
 
@@ -37,6 +38,7 @@ _Static_assert(sizeof(lc_pixel_filter) == sizeof(int) && sizeof(lc_color_managem
 static const char *const filter_names[] = {"BOX", "TENT", "QUADRATIC", "CUBIC",
                                            "CATMULLROM", "GAUSSIAN", "MITCHELL", NULL};
 static const char *const color_management_names[] = {"NONE", "SRGB", NULL};
+static const char *const shadow_culling_names[] = {"ON", "OFF", "VERIFY", NULL};
 static const char *const camera_type_names[] = {"PERSP", "ORTHO", NULL};
 static const char *const sensor_fit_names[] = {"AUTO", "HORIZONTAL", "VERTICAL", NULL};
 static const char *const diffuse_shader_names[] = {"LAMBERT", "OREN_NAYAR", "TOON", "MINNAERT",
@@ -82,6 +84,7 @@ const lc_field lc_render_fields[] = {
     FLOAT("dither_intensity", ALL, R, dither_intensity, CLOSED(0, 2)),
     {"seed", LC_FIELD_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
     INT("threads", ALL, R, threads, 0, 2147483647LL, 0),
+    ENUM("shadow_culling", ALL, R, shadow_culling, shadow_culling_names, NULL),
     /* Blender's frame range (anim.c); MAXFRAME = 1048574 */
     INT("frame_start", ALL, R, frame_start, 0, 1048574, 0),
     INT("frame_end", ALL, R, frame_end, 0, 1048574, 0),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes fcurve_reference.txt: F-Curves built in Blender 2.79 with bpy, their keyframes as
 # stored, and Blender's own FCurve.evaluate() at many frames. Run with the bi279 build:
 #   bin/blender -b --factory-startup -noaudio --python make_fcurve_reference.py -- OUT.txt

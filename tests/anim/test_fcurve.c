@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The F-Curve evaluator (src/scene/fcurve.c) against two independent sources:
  * 1. Blender 2.79's own FCurve.evaluate() at 401 frames of 9 curves (fcurve_reference.txt,
  *    made by make_fcurve_reference.py with the real Blender 2.79 build; see README.md);

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # lucerna render --frames/--frame/--tile, lucerna merge and animated scenes, end to end.
 # Expected names come from Blender 2.79's RenderSettings.frame_path (see tests/anim/README.md);
 # expected images are independent renders of the same values (a --set render, a whole frame).

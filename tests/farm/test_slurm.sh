@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # The farm on a real Slurm (docs/farm.md): starts munged, slurmctld and slurmd on this machine
 # (a one-node cluster in a temporary folder, no systemd), submits a 4-frame animation and an
 # 8-tile frame with scripts/farm/slurm-submit.sh, compares every output with a local render bit

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna merge: assembles the tiles of `lucerna render --tile I/N` into the frame
  * (docs/cli.md § lucerna merge). Each tile's "<image>.tile" file says which scene, frame,
  * size, grid and tile it is; the merge refuses tiles that disagree, a missing tile and a tile

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna render --frames/--frame/--tile (frames.h). */
 #include "frames.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna render's frames and tiles (docs/cli.md § Frames, § Tiles): --frames, --frame,
  * --no-overwrite, --placeholders, --tile; Blender's output naming; the tile grid and its
  * signature file, shared with lucerna merge. */
