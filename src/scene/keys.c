@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The key tables of a scene file (keys.h), shared by the loader and the scene writer. */
 #include "scene/keys.h"
 
@@ -64,7 +65,7 @@ static const int shadow_method_values[] = {LC_SHADOW_NONE, LC_SHADOW_RAY};
 
 const lc_scene_key lc_keys_top[] = {
     OWN("format", ALL), OWN("compat", ALL), OWN("render", ALL), OWN("world", ALL),
-    OWN("camera", ALL), OWN("materials", ALL), OWN("objects", ALL), END};
+    OWN("camera", ALL), OWN("materials", ALL), OWN("objects", ALL), OWN("animation", ALL), END};
 
 #define R lc_render_settings
 const lc_scene_key lc_keys_render[] = {
@@ -84,6 +85,11 @@ const lc_scene_key lc_keys_render[] = {
     {"seed", LC_KEY_UINT32, 0, ALL, offsetof(R, seed), ANY, 0, 4294967295LL, NULL, NULL},
     INT("threads", ALL, R, threads, 0, 2147483647LL, 0),
     ENUM("shadow_culling", ALL, R, shadow_culling, shadow_culling_names, NULL),
+    /* Blender's frame range (anim.c); MAXFRAME = 1048574 */
+    INT("frame_start", ALL, R, frame_start, 0, 1048574, 0),
+    INT("frame_end", ALL, R, frame_end, 0, 1048574, 0),
+    INT("frame_step", ALL, R, frame_step, 1, 1048574, 0),
+    INT("frame_current", ALL, R, frame_current, -1048574, 1048574, 0),
     END};
 #undef R
 

@@ -13,6 +13,7 @@ static const char usage[] =
     "  info      summarise a scene: objects, triangles, lamps, warnings\n"
     "  falloff   print a lamp's distance falloff\n"
     "  convert   write a scene as a complete Lucerna scene file (YAML or JSON)\n"
+    "  merge     assemble the tiles of 'render --tile' into one image\n"
     "\n"
     "  lucerna --version       print the version\n"
     "  lucerna --help          this text\n"
@@ -39,8 +40,10 @@ int main(int argc, char **argv)
         return lc_cli_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "falloff"))
         return lc_cli_falloff(argc - 1, argv + 1);
+    if (!strcmp(cmd, "merge"))
+        return lc_cli_merge(argc - 1, argv + 1);
     if (!strcmp(cmd, "convert"))
         return lc_cli_convert(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff or convert\n%s", cmd, usage);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff, convert or merge\n%s", cmd, usage);
     return 2;
 }
