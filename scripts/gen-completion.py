@@ -3,8 +3,9 @@
 """Generates the bash completion of `lucerna` from the program and the loader, so that it
 cannot drift from either: the commands and their options from `lucerna --help` and
 `lucerna COMMAND --help`, the scene keys of --set from the key tables of src/scene/*.c
-(`static const char *const X_keys[]`), and the values of enum keys from the `X_names` tables
-the loader reads them with.
+(the `const lc_scene_key lc_keys_X[]` tables of keys.c that the loader and the scene writer
+share, and any `const char *const X_keys[]` list), and the values of enum keys from the
+`X_names` tables the loader reads them with.
 
     scripts/gen-completion.py --cli build/lucerna --src . --out build/completion/lucerna
 """
@@ -17,6 +18,16 @@ import sys
 # Which key table describes which part of a scene (a --set path prefix; NAME is an object or
 # material name, filled in at completion time from the scene on the command line).
 TABLE_PREFIX = {
+    "lc_keys_top": "",
+    "lc_keys_render": "render.",
+    "lc_keys_world": "world.",
+    "lc_keys_camera": "camera.",
+    "lc_keys_material": "materials.@M.",
+    "lc_keys_object": "objects.@O.",
+    "lc_keys_lamp": "objects.@O.lamp.",
+    "lc_keys_curve": "objects.@O.lamp.falloff_curve.",
+    "lc_any_mesh_keys": "objects.@O.mesh.",
+    "lc_keys_primitive": "objects.@O.mesh.",
     "top_keys": "",
     "render_keys": "render.",
     "world_keys": "world.",
@@ -35,13 +46,20 @@ def tables(src):
         if f.endswith(".c"):
             text += open(os.path.join(src, "src", "scene", f), encoding="utf-8").read() + "\n"
     found = {}
-    for m in re.finditer(r"static const char \*const (\w+)\[\]\s*=\s*\{(.*?)\};", text, re.S):
+    for m in re.finditer(r"(?:static )?const char \*const (\w+)\[\]\s*=\s*\{(.*?)\};", text, re.S):
         found[m.group(1)] = re.findall(r'"([^"]*)"', m.group(2))
+    # keys.c: each entry of a lc_scene_key table starts with its key, as the first string of
+    # a macro (FLOAT("lens", ...)) or of a brace ({"layers", LC_KEY_LAYERS, ...}).
+    for m in re.finditer(r"const lc_scene_key (\w+)\[\]\s*=\s*\{(.*?)\};", text, re.S):
+        found[m.group(1)] = re.findall(r'(?:\b[A-Z][A-Z0-9]*\(|\{)\s*"(\w+)"', m.group(2))
     # primitive parameters: every key any primitive takes
     m = re.search(r"primitive_keys\[\]\s*=\s*\{(.*?)\n\};", text, re.S)
     prim = sorted(set(re.findall(r'"([^"]*)"', m.group(1)))) if m else []
     enums = {}
     for m in re.finditer(r'lc_get_enum\(\s*\w+,\s*\w+,\s*\w+,\s*"(\w+)",\s*(\w+_names)', text):
+        if m.group(2) in found:
+            enums.setdefault(m.group(1), set()).update(found[m.group(2)])
+    for m in re.finditer(r'\bENUM\(\s*"(\w+)",[^;]*?,\s*(\w+_names)\s*,', text):
         if m.group(2) in found:
             enums.setdefault(m.group(1), set()).update(found[m.group(2)])
     return found, prim, enums, text

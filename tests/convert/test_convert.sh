@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # End-to-end tests of `lucerna convert` (cli.md, "lucerna convert"). LC_CLI is the binary,
 # LC_SOURCE_DIR the project. For every example scene, every ok-* scene of the fuzz corpus and
 # every BI 2.79 reference case (tests/bi279, inline meshes exported from Blender):
