@@ -26,8 +26,11 @@ if(LC_LTO AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   check_ipo_supported(RESULT LC_IPO_OK OUTPUT LC_IPO_MSG LANGUAGES C)
   if(LC_IPO_OK)
     set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
-    # Real code beside the LTO bytecode, so the installed liblucerna.a links without LTO too.
-    add_compile_options($<$<C_COMPILER_ID:GNU>:-ffat-lto-objects>)
+    # The layers' objects carry real code beside the LTO bytecode, so that the installed
+    # liblucerna.a links without LTO too (cmake/install.cmake strips the bytecode from it).
+    if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+      set(LC_FAT_LTO -ffat-lto-objects)
+    endif()
   endif()
 endif()
 # No code reads errno after a libm call or the floating-point exception flags. Without these
@@ -81,7 +84,7 @@ function(lc_module name)
   endif()
   add_library(lc_${name} STATIC ${M_SOURCES})
   target_include_directories(lc_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-  target_compile_options(lc_${name} PRIVATE ${LC_WARNINGS})
+  target_compile_options(lc_${name} PRIVATE ${LC_WARNINGS} ${LC_FAT_LTO})
   target_link_libraries(lc_${name} PUBLIC ${M_DEPS} m)
 endfunction()
 

@@ -86,12 +86,15 @@ add_custom_command(OUTPUT ${LC_MAN_OUT}
           --docs ${PROJECT_SOURCE_DIR}/docs --version ${PROJECT_VERSION} --out ${LC_MAN_DIR}
   DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-man.py ${LC_DOC_SOURCES}
   COMMENT "Generating the man pages from docs/" VERBATIM)
-file(GLOB LC_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.c)
+# lc_keys prints the --set keys from the loader's field tables (not installed).
+add_executable(lc_keys ${PROJECT_SOURCE_DIR}/tools/keys/lc_keys.c)
+target_compile_options(lc_keys PRIVATE ${LC_WARNINGS})
+target_link_libraries(lc_keys PRIVATE lc_scene)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/completion/lucerna
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py
-          --cli $<TARGET_FILE:lucerna_cli> --src ${PROJECT_SOURCE_DIR}
+          --cli $<TARGET_FILE:lucerna_cli> --keys $<TARGET_FILE:lc_keys>
           --out ${CMAKE_BINARY_DIR}/completion/lucerna
-  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py ${LC_SCENE_SOURCES} lucerna_cli
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py lucerna_cli lc_keys
   COMMENT "Generating the bash completion" VERBATIM)
 add_custom_target(lucerna_docs ALL DEPENDS ${LC_MAN_OUT} ${CMAKE_BINARY_DIR}/completion/lucerna)
 

@@ -33,7 +33,7 @@ cat "$tmp/lintian.log"
 if [ $fail = 0 ]; then echo "ok: lintian"; else echo "FAIL: lintian"; fi
 
 has() { # package, path pattern
-  if dpkg-deb -c "$1"_*.deb | grep -q "$2"; then echo "ok: $1 has $2"; else echo "FAIL: $1 lacks $2"; fail=1; fi
+  if dpkg-deb -c "$1"_*.deb | grep "$2" > /dev/null; then echo "ok: $1 has $2"; else echo "FAIL: $1 lacks $2"; fail=1; fi
 }
 has lucerna ' ./usr/bin/lucerna$'
 has lucerna 'man1/lucerna-render.1.gz'

@@ -2,11 +2,10 @@
 # SPDX-License-Identifier: MIT
 """Generates the bash completion of `lucerna` from the program and the loader, so that it
 cannot drift from either: the commands and their options from `lucerna --help` and
-`lucerna COMMAND --help`, the scene keys of --set from the key tables of src/scene/*.c
-(`static const char *const X_keys[]`), and the values of enum keys from the `X_names` tables
-the loader reads them with.
+`lucerna COMMAND --help`, the scene keys of --set and the names of enum keys from the
+loader's field tables (src/scene/fields.c, printed by build/lc_keys, tools/keys/lc_keys.c).
 
-    scripts/gen-completion.py --cli build/lucerna --src . --out build/completion/lucerna
+    scripts/gen-completion.py --cli build/lucerna --keys build/lc_keys --out build/completion/lucerna
 """
 import argparse
 import os
@@ -14,48 +13,16 @@ import re
 import subprocess
 import sys
 
-# Which key table describes which part of a scene (a --set path prefix; NAME is an object or
-# material name, filled in at completion time from the scene on the command line).
-TABLE_PREFIX = {
-    "top_keys": "",
-    "render_keys": "render.",
-    "world_keys": "world.",
-    "camera_keys": "camera.",
-    "material_keys": "materials.@M.",
-    "any_object_keys": "objects.@O.",
-    "lamp_keys": "objects.@O.lamp.",
-    "curve_keys": "objects.@O.lamp.falloff_curve.",
-    "any_mesh_keys": "objects.@O.mesh.",
-}
-
-
-def tables(src):
-    text = ""
-    for f in sorted(os.listdir(os.path.join(src, "src", "scene"))):
-        if f.endswith(".c"):
-            text += open(os.path.join(src, "src", "scene", f), encoding="utf-8").read() + "\n"
-    found = {}
-    for m in re.finditer(r"static const char \*const (\w+)\[\]\s*=\s*\{(.*?)\};", text, re.S):
-        found[m.group(1)] = re.findall(r'"([^"]*)"', m.group(2))
-    # primitive parameters: every key any primitive takes
-    m = re.search(r"primitive_keys\[\]\s*=\s*\{(.*?)\n\};", text, re.S)
-    prim = sorted(set(re.findall(r'"([^"]*)"', m.group(1)))) if m else []
-    enums = {}
-    for m in re.finditer(r'lc_get_enum\(\s*\w+,\s*\w+,\s*\w+,\s*"(\w+)",\s*(\w+_names)', text):
-        if m.group(2) in found:
-            enums.setdefault(m.group(1), set()).update(found[m.group(2)])
-    return found, prim, enums, text
-
-
-def keys(found, prim):
-    out = []
-    for table, prefix in TABLE_PREFIX.items():
-        for k in found.get(table, []):
-            if k in ("objects", "materials") and prefix == "":
-                continue
-            out.append(prefix + k)
-    out += ["objects.@O.mesh." + k for k in prim]
-    return sorted(set(out))
+def keys_and_enums(keys_cmd):
+    """The --set keys and enum names the loader's field tables give (tools/keys/lc_keys.c)."""
+    out = subprocess.run([keys_cmd], capture_output=True, text=True, check=True).stdout
+    keys, enums = [], {}
+    for line in out.splitlines():
+        key, _, names = line.partition("\t")
+        keys.append(key)
+        if names.strip():
+            enums[key] = names.split()
+    return keys, enums
 
 
 def help_text(cli, *args):
@@ -66,7 +33,7 @@ def help_text(cli, *args):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", required=True)
-    ap.add_argument("--src", required=True)
+    ap.add_argument("--keys", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     top = help_text(a.cli, "--help")
@@ -77,8 +44,7 @@ def main():
         opts.discard("-")
         opts.add("--help")
         options[c] = sorted(opts)
-    found, prim, enums, _ = tables(a.src)
-    klist = keys(found, prim)
+    klist, enums = keys_and_enums(a.keys)
     lines = []
     lines.append("# bash completion for lucerna -*- shell-script -*-")
     lines.append("# SPDX-License-Identifier: MIT")
@@ -86,8 +52,12 @@ def main():
     lines.append("# tables (src/scene/*.c); edit those, not this file.")
     lines.append("")
     lines.append("_lucerna_keys='%s'" % " ".join(klist))
+    lines.append("_lucerna_enum() {")
+    lines.append("    case $1 in")
     for k, names in sorted(enums.items()):
-        lines.append("_lucerna_enum_%s='%s'" % (k, " ".join(sorted(names))))
+        lines.append("        %s) echo '%s' ;;" % (k.replace("@O", "*").replace("@M", "*"), " ".join(names)))
+    lines.append("    esac")
+    lines.append("}")
     lines.append(r'''
 # Object and material names of the scene file on the command line (YAML: `name:` entries
 # under objects: and materials:).
@@ -115,10 +85,8 @@ _lucerna() {
     case $prev in
         --set)
             if [[ $cur == *=* ]]; then
-                local key=${cur%%%%=*} last=${cur%%%%=*}
-                last=${last##*.}
-                local var="_lucerna_enum_$last"
-                [ -n "${!var}" ] && COMPREPLY=( $(compgen -P "$key=" -W "${!var}" -- "${cur#*=}") )
+                local key=${cur%%%%=*}
+                COMPREPLY=( $(compgen -P "$key=" -W "$(_lucerna_enum "$key")" -- "${cur#*=}") )
                 return
             fi
             local k words="" o m

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The shadow-shaft test (see shaft.h): a median-split hierarchy per mesh, traversed with the
  * planes of the pyramid from the origin over the region polygon, each pushed outward by a
  * margin; leaves test each BI triangle exactly (clipped by those planes, in double). */

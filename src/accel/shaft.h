@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Conservative shadow-shaft test: can any shadow ray from one origin to a lamp's sample
  * region be blocked at all?
  *

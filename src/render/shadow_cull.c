@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "render/shadow_cull.h"
 
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shadow culling in the renderer (docs/performance.md § Shadow culling): the mode of a
  * render, the shaft structure behind it, and the proof for one shadow estimator call. */
 #ifndef LC_RENDER_SHADOW_CULL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The key tables of a scene file (fields.h), shared by the loader and the scene writer. */
 #include "scene/fields.h"
 

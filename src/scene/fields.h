@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The keys of a scene file (scene-format.md §3–§7) as tables: one entry per key, in the
  * documented order, with its type, range and place in the scene model. The loader reads
  * the plain entries with lc_get_fields and the scene writer (write.c) writes them with the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The scene writer (lc_scene_write): a loaded scene back to a complete lucerna/1 file, YAML
  * or JSON, every key of every section in the order of the key tables (fields.h), so that
  * loading the output gives the same scene model bit for bit. */

@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: MIT
 lc_test(shadow_cull analytic/test_shadow_cull.c analytic lc_render)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shadow culling changes no pixel. Every scene here is rendered with --shadow-culling off
  * (every shadow ray traced: the reference), on, and verify (proofs checked against the traced
  * rays; the render fails on any disagreement), and the images must be equal bit for bit:

@@ -1,2 +1,3 @@
+# SPDX-License-Identifier: MIT
 # Reference tests against BI 2.79's own renders (tests/bi279/README.md).
 lc_test(bi279 bi279/test_bi279.c bi279 lucerna)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Helpers shared by the cases' scene.py scripts (run inside Blender 2.79 by export.py).
 import bpy
 

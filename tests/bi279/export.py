@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes scene.yaml, the Lucerna scene equivalent to the current bpy scene, next to the case's
 # scene.py. Run by regen.sh inside Blender 2.79 after the case's scene.py. Every float is
 # written with repr() of the value Blender stores (a float32 widened to double), so the YAML

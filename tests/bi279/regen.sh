@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Regenerates every reference render of tests/bi279 with the real Blender 2.79 (BI):
 # for each case folder cases/NAME it runs NAME/scene.py (through export.py) in Blender on the case's base .blend
 # (startup-2.67.blend, or the file named in NAME/base.txt, relative to tests/bi279), then

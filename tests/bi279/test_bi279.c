@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Reference tests against the real Blender 2.79 Internal renderer: every case folder
  * tests/bi279/cases/NAME holds scene.yaml (the scene, written by export.py inside Blender) and
  * bi279.exr (BI 2.79's float render of the same scene, made by regen.sh). Each scene is rendered

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # lucerna convert end to end (tests/convert/test_convert.sh) and the writer's round trips
 # (tests/convert/test_scene_write.c); CMAKE_CURRENT_SOURCE_DIR is tests/.
 add_test(NAME convert COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/convert/test_convert.sh)

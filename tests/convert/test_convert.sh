@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # End-to-end tests of `lucerna convert` (cli.md, "lucerna convert"). LC_CLI is the binary,
 # LC_SOURCE_DIR the project. For every example scene and every ok-* scene of the fuzz corpus:
 # (a) the converted file loads, (b) converting it again gives the same bytes (but for the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The scene writer's round trip (lc_scene_write, lc_scene_write_memory): random values set
  * with --set on every plain key of every section (the key tables of src/scene/fields.c), a
  * random falloff curve and a random inline mesh, arrive in the loaded scene with the exact

@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: MIT
 lc_test(shaft unit/test_shaft.c unit lc_accel)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The shadow-shaft test (accel/shaft.h) against the ray caster it must agree with: whenever
  * lc_shaft_clear says a shaft is clear, every ray from its origin to points of its region —
  * the polygon's corners, its edge points, its centre and random inner points — must come out

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna convert: a scene to a complete Lucerna scene file (cli.md, "lucerna convert"). */
 #include <stdio.h>
 #include <stdlib.h>

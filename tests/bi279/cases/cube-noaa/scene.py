@@ -1,2 +1,3 @@
+# SPDX-License-Identifier: MIT
 import common
 common.frame(aa=False)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 import common
 common.frame(aa=False)
 floor, sphere, box = common.floor_sphere_box()

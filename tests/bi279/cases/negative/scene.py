@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 import bpy
 import common
 common.frame(aa=False)

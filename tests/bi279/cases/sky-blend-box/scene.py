@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 import common
 common.frame(filt='BOX')
 import bpy
