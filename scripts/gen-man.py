@@ -5,7 +5,7 @@
 One source: docs/cli.md gives lucerna(1) (its introduction and the sections that are not a
 command) and one page per `## \\`lucerna CMD\\`` section (lucerna-CMD(1)); docs/scene-format.md
 gives lucerna-scene(5). A command added to cli.md as such a section gets its page by
-itself (add it to LC_MAN_PAGES in cmake/install.cmake to install it).
+itself (cmake/install.cmake reads the same headings to install it).
 
     scripts/gen-man.py --docs docs --version 0.1.0 --out build/man
 
@@ -24,6 +24,7 @@ SUMMARY = {
     "render": "render a Lucerna scene to a PNG, EXR or PFM image",
     "falloff": "print or plot a lamp's falloff (visibility) against distance",
     "info": "summarise a Lucerna scene: objects, triangles, lamps",
+    "convert": "write a scene as a complete Lucerna scene file (YAML or JSON)",
     "scene": "the Lucerna scene file format (YAML or JSON, format lucerna/1)",
 }
 
@@ -260,8 +261,10 @@ def main():
 
     for c, lines in commands:
         name = "lucerna-" + c
-        if c not in SUMMARY:
-            SUMMARY[c] = "the lucerna %s command" % c
+        if c not in SUMMARY:  # the section's first sentence
+            first = " ".join(l.strip() for l in synopsis(lines)[1] if l.strip()).split(". ")[0]
+            first = re.sub(r"[`*]", "", first).rstrip(".")
+            SUMMARY[c] = (first[:1].lower() + first[1:]) if first else "the lucerna %s command" % c
         syn, rest = synopsis(lines)
         page = header(name, 1, a.version)
         if syn:

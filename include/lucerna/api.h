@@ -39,6 +39,11 @@ extern "C" {
 /* "0.1.0": the version of the library (not of the headers); never NULL. */
 const char *lc_version(void);
 
+/* sizeof the public struct named `type_name` ("lc_lamp", "lc_render_stats", …) as this
+ * library was built, or 0 for a name it does not know: bindings that mirror the structs
+ * (python/lucerna) check their layout with it. */
+size_t lc_sizeof(const char *type_name);
+
 /* ---- Opening a scene ------------------------------------------------------------------ */
 
 typedef enum lc_scene_format {

@@ -15,6 +15,7 @@ rendered from several threads at once (the render releases the GIL); Scene.set m
 while a render of the same scene does.
 """
 import ctypes
+import weakref
 
 from . import _lib
 from ._lib import Lamp, Material, lib
@@ -107,6 +108,9 @@ def _stats_dict(st):
         "lamps": {st.lamp_names[i].decode(): st.lamp_shadow_rays[i] for i in range(st.lamp_count)},
         "threads": st.threads, "seconds_build": st.seconds_build,
         "seconds_render": st.seconds_render, "triangles": st.triangles,
+        "shadow_calls": st.shadow_calls, "shadow_calls_culled_lit": st.shadow_calls_culled_lit,
+        "shadow_calls_culled_occluded": st.shadow_calls_culled_occluded,
+        "shadow_calls_unused": st.shadow_calls_unused,
     }
 
 
@@ -114,14 +118,11 @@ class Image:
     """A rendered float RGBA image (lc_image), row 0 at the top."""
 
     def __init__(self, scene, handle, origin=(0, 0)):
-        self._scene = scene
+        self._scene = scene  # keeps the scene alive as long as the image
         self._h = handle
         self._origin = origin
-
-    def __del__(self):
-        if getattr(self, "_h", None):
-            lib.lc_render_image_destroy(self._h)
-            self._h = None
+        # weakref.finalize, not __del__: also runs, in order, at interpreter exit
+        self._free = weakref.finalize(self, lib.lc_render_image_destroy, handle)
 
     @property
     def width(self):
@@ -151,6 +152,7 @@ class Scene:
 
     def __init__(self, handle):
         self._h = handle
+        self._free = weakref.finalize(self, lib.lc_scene_destroy, handle)
 
     @classmethod
     def open(cls, path, sets=()):
@@ -174,11 +176,9 @@ class Scene:
         return cls(h)
 
     def close(self):
-        if getattr(self, "_h", None):
-            lib.lc_scene_destroy(self._h)
-            self._h = None
-
-    __del__ = close
+        """Frees the scene now (otherwise when it is no longer referenced). Images rendered
+        from it keep it alive until they go."""
+        self._free()
 
     def __enter__(self):
         return self

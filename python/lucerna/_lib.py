@@ -74,7 +74,10 @@ class RenderStats(Structure):
                 ("lamp_count", c_int), ("lamp_names", POINTER(c_char_p)),
                 ("lamp_shadow_rays", POINTER(c_uint64)), ("threads", c_int),
                 ("seconds_build", c_double), ("seconds_render", c_double),
-                ("triangles", c_uint64)]
+                ("triangles", c_uint64), ("shadow_calls", c_uint64),
+                ("shadow_calls_culled_lit", c_uint64), ("shadow_calls_culled_occluded", c_uint64),
+                ("shadow_calls_unused", c_uint64), ("shadow_culling", c_int),
+                ("shadow_cull_bytes", c_uint64)]
 
 
 class ObjectInfo(Structure):
@@ -109,6 +112,7 @@ _SETS = POINTER(c_char_p)
 
 _PROTOS = {
     "lc_version": (c_char_p, []),
+    "lc_sizeof": (c_size_t, [c_char_p]),
     "lc_status_string": (c_char_p, [c_int]),
     "lc_diag_init": (None, [POINTER(Diag)]),
     "lc_diag_format": (c_char_p, [POINTER(Diag), c_char_p, c_ulong]),
@@ -156,6 +160,18 @@ for _name, (_res, _args) in _PROTOS.items():
     _f = getattr(lib, _name)
     _f.restype = _res
     _f.argtypes = _args
+
+
+# The structs above mirror include/lucerna/*.h: a library built from other headers must not be
+# used through them (it would write past the end of a struct).
+for _c, _py in (("lc_diag", Diag), ("lc_curve", Curve), ("lc_lamp", Lamp),
+                ("lc_material", Material), ("lc_render_options", RenderOptions),
+                ("lc_render_stats", RenderStats), ("lc_scene_object_info", ObjectInfo),
+                ("lc_scene_render_info", RenderInfo)):
+    if lib.lc_sizeof(_c.encode()) != ctypes.sizeof(_py):
+        raise ImportError("lucerna: %s is %d bytes in %s but %d in python/lucerna/_lib.py; the "
+                          "module and the library do not match" % (
+                              _c, lib.lc_sizeof(_c.encode()), lib._name, ctypes.sizeof(_py)))
 
 
 def sets_array(sets):

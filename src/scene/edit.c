@@ -22,6 +22,23 @@ const char *lc_version(void)
 #endif
 }
 
+size_t lc_sizeof(const char *name)
+{
+#define LC_SIZE(t)                  \
+    if (name && !strcmp(name, #t)) \
+        return sizeof(t);
+    LC_SIZE(lc_diag)
+    LC_SIZE(lc_curve)
+    LC_SIZE(lc_lamp)
+    LC_SIZE(lc_material)
+    LC_SIZE(lc_render_options)
+    LC_SIZE(lc_render_stats)
+    LC_SIZE(lc_scene_object_info)
+    LC_SIZE(lc_scene_render_info)
+#undef LC_SIZE
+    return 0;
+}
+
 lc_status lc_scene_keep_source(lc_scene *s, const char *data, size_t size,
                                const char *const *sets, int set_count, lc_diag *diag)
 {

@@ -33,6 +33,8 @@ int main(void)
     lc_diag d;
     lc_diag_init(&d);
     CHECK(!strcmp(lc_version(), "0.1.0"));
+    CHECK(lc_sizeof("lc_lamp") == sizeof(lc_lamp) && lc_sizeof("lc_render_stats") == sizeof(lc_render_stats));
+    CHECK(lc_sizeof("lc_scene_object_info") == sizeof(lc_scene_object_info) && lc_sizeof("lc_nothing") == 0);
     CHECK(lc_scene_detect_format("BLENDER-v279", 12) == LC_SCENE_FORMAT_BLEND);
     CHECK(lc_scene_detect_format("  \n{\"format\": 1}", 16) == LC_SCENE_FORMAT_JSON);
     CHECK(lc_scene_detect_format("format: lucerna/1", 17) == LC_SCENE_FORMAT_YAML);
