@@ -3,7 +3,7 @@
 """Generates the bash completion of `lucerna` from the program and the loader, so that it
 cannot drift from either: the commands and their options from `lucerna --help` and
 `lucerna COMMAND --help`, the scene keys of --set and the names of enum keys from the
-loader's field tables (src/scene/fields.c, printed by build/lc_keys, tools/keys/lc_keys.c).
+loader's key tables (src/scene/keys.c, printed by build/lc_keys, tools/keys/lc_keys.c).
 
     scripts/gen-completion.py --cli build/lucerna --keys build/lc_keys --out build/completion/lucerna
 """
@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 def keys_and_enums(keys_cmd):
-    """The --set keys and enum names the loader's field tables give (tools/keys/lc_keys.c)."""
+    """The --set keys and enum names the loader's key tables give (tools/keys/lc_keys.c)."""
     out = subprocess.run([keys_cmd], capture_output=True, text=True, check=True).stdout
     keys, enums = [], {}
     for line in out.splitlines():

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* The scene writer's round trip (lc_scene_write, lc_scene_write_memory): random values set
- * with --set on every plain key of every section (the key tables of src/scene/fields.c), a
+ * with --set on every plain key of every section (the key tables of src/scene/keys.c), a
  * random falloff curve and a random inline mesh, arrive in the loaded scene with the exact
  * bits of the float they were written from, survive write → load with the same bits, and a
  * second write gives the same text (YAML and JSON alike). Floats are drawn from random bit
@@ -12,11 +12,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
 #include "lucerna/scene.h"
-#include "scene/fields.h"
+#include "scene/keys.h"
 #include "scene/scene.h"
 
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
@@ -67,7 +68,7 @@ static float random_float(lc_range r)
 enum { MAX_SETS = 200, SET_TEXT = 8192 };
 
 typedef struct expected {
-    const lc_field *field;
+    const lc_scene_key *field;
     int section; /* index into the section bases */
     unsigned char bytes[12];
 } expected;
@@ -83,18 +84,18 @@ typedef struct trial {
 /* The sections a --set prefix reaches, and where their struct is in a loaded scene. */
 typedef struct section {
     const char *prefix;
-    const lc_field *fields;
+    const lc_scene_key *fields;
     unsigned mask;
 } section;
 
 static const section sections[] = {
-    {"render.", lc_render_fields, ~0u},
-    {"world.", lc_world_fields, ~0u},
-    {"camera.", lc_camera_fields, ~0u},
-    {"materials.M.", lc_material_fields, ~0u},
-    {"objects.Box.", lc_object_fields, 1u << LC_OBJECT_MESH},
-    {"objects.Lamp.", lc_object_fields, 1u << LC_OBJECT_LAMP},
-    {"objects.Lamp.lamp.", lc_lamp_fields, ~0u},
+    {"render.", lc_keys_render, ~0u},
+    {"world.", lc_keys_world, ~0u},
+    {"camera.", lc_keys_camera, ~0u},
+    {"materials.M.", lc_keys_material, ~0u},
+    {"objects.Box.", lc_keys_object, 1u << LC_OBJECT_MESH},
+    {"objects.Lamp.", lc_keys_object, 1u << LC_OBJECT_LAMP},
+    {"objects.Lamp.lamp.", lc_keys_lamp, ~0u},
 };
 enum { SECTION_COUNT = sizeof sections / sizeof sections[0] };
 
@@ -111,11 +112,11 @@ static const void *section_base(const lc_scene *s, int i)
     }
 }
 
-static size_t field_size(const lc_field *f)
+static size_t field_size(const lc_scene_key *f)
 {
     switch (f->kind) {
-    case LC_FIELD_FLOAT3: return 3 * sizeof(float);
-    case LC_FIELD_BOOL: return sizeof(bool);
+    case LC_KEY_FLOAT3: return 3 * sizeof(float);
+    case LC_KEY_BOOL: return sizeof(bool);
     default: return 4;
     }
 }
@@ -128,7 +129,7 @@ static void add_set(trial *t, const char *fmt, const char *a, const char *b)
 }
 
 /* One random value for a plain field, as --set text, remembered as bytes. */
-static void random_field(trial *t, int si, const lc_field *f)
+static void random_field(trial *t, int si, const lc_scene_key *f)
 {
     char value[256];
     expected *e = &t->want[t->want_count];
@@ -136,13 +137,13 @@ static void random_field(trial *t, int si, const lc_field *f)
     e->section = si;
     memset(e->bytes, 0, sizeof e->bytes);
     switch (f->kind) {
-    case LC_FIELD_FLOAT: {
+    case LC_KEY_FLOAT: {
         float v = random_float(f->range);
         snprintf(value, sizeof value, "%.17g", (double)v);
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_FLOAT3: {
+    case LC_KEY_FLOAT3: {
         float v[3];
         for (int i = 0; i < 3; i++) {
             v[i] = random_float(f->range);
@@ -153,7 +154,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, v, sizeof v);
         break;
     }
-    case LC_FIELD_INT: {
+    case LC_KEY_INT: {
         long long hi = f->hi > f->lo + 4000 ? f->lo + 4000 : f->hi; /* frames stay < 2^28 px */
         int v = (int)(f->lo + (long long)(next_u32() % (uint32_t)(hi - f->lo + 1)));
         if (!strcmp(f->name, "antialiasing_samples"))
@@ -162,19 +163,19 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_UINT32: {
+    case LC_KEY_UINT32: {
         uint32_t v = next_u32();
         snprintf(value, sizeof value, "%u", v);
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_BOOL: {
+    case LC_KEY_BOOL: {
         bool v = next_u32() & 1;
         snprintf(value, sizeof value, "%s", v ? "true" : "false");
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_ENUM: {
+    case LC_KEY_ENUM: {
         int n = 0;
         while (f->names[n])
             n++;
@@ -184,7 +185,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &v, sizeof v);
         break;
     }
-    case LC_FIELD_LAYERS: {
+    case LC_KEY_LAYERS: {
         uint32_t mask = next_u32() & 0xFFFFFu;
         if (!mask)
             mask = 1u << 7;
@@ -196,7 +197,7 @@ static void random_field(trial *t, int si, const lc_field *f)
         memcpy(e->bytes, &mask, sizeof mask);
         break;
     }
-    case LC_FIELD_OTHER:
+    case LC_KEY_OTHER:
         return;
     }
     char key[128];
@@ -221,8 +222,8 @@ static void random_trial(trial *t)
 {
     t->count = t->want_count = 0;
     for (int si = 0; si < SECTION_COUNT; si++)
-        for (const lc_field *f = sections[si].fields; f->name; f++) {
-            if (!(f->mask & sections[si].mask) || f->kind == LC_FIELD_OTHER || next_u32() % 3)
+        for (const lc_scene_key *f = sections[si].fields; f->name; f++) {
+            if (!(f->mask & sections[si].mask) || f->kind == LC_KEY_OTHER || next_u32() % 3)
                 continue;
             /* clip_start < clip_end and a frame of at most 2^28 pixels are checked on the
              * whole: keep those keys within bounds that always hold. */
@@ -242,7 +243,7 @@ static void random_trial(trial *t)
     size_t o = (size_t)snprintf(c, SET_TEXT, "objects.Lamp.lamp.falloff_curve={points: [");
     float x = -1.0f;
     for (int i = 0; i < n; i++) {
-        x = nextafterf(x, 2.0f) + (float)(next_u32() % 1000) / 1000.0f;
+        x = nextafterf(x, INFINITY) + (float)(next_u32() % 1000) / 1000.0f; /* up, also past 2 */
         float y = random_float((lc_range){-10, 10, false, false});
         o += (size_t)snprintf(c + o, SET_TEXT - o, "%s[%.17g, %.17g]", i ? ", " : "", (double)x, (double)y);
     }
@@ -275,8 +276,8 @@ static bool same_scene(const lc_scene *a, const lc_scene *b)
     bool same = a->compat == b->compat && a->material_count == b->material_count &&
                 a->object_count == b->object_count;
     for (int si = 0; same && si < SECTION_COUNT; si++)
-        for (const lc_field *f = sections[si].fields; f->name; f++)
-            if ((f->mask & sections[si].mask) && f->kind != LC_FIELD_OTHER)
+        for (const lc_scene_key *f = sections[si].fields; f->name; f++)
+            if ((f->mask & sections[si].mask) && f->kind != LC_KEY_OTHER)
                 same = same && !memcmp((const char *)section_base(a, si) + f->offset,
                                        (const char *)section_base(b, si) + f->offset, field_size(f));
     const lc_curve *ca = &a->objects[1].lamp.falloff_curve, *cb = &b->objects[1].lamp.falloff_curve;
@@ -401,6 +402,37 @@ static void test_files(void)
     CHECK(text && !strncmp(text, "# first\n# second\nformat: lucerna/1\n", 35));
     free(text);
     unlink(path);
+    /* Mesh file paths relative to the folder the text is for: the root, the file's own
+     * folder and a folder beside it. */
+    char mesh[300], sub[300], scene_text[600], want[400];
+    snprintf(mesh, sizeof mesh, "%s/m.obj", dir);
+    snprintf(sub, sizeof sub, "%s/sub", dir);
+    FILE *m = fopen(mesh, "w");
+    CHECK(m != NULL);
+    if (m) {
+        fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", m);
+        fclose(m);
+    }
+    CHECK(mkdir(sub, 0755) == 0);
+    snprintf(scene_text, sizeof scene_text,
+             "format: lucerna/1\nobjects:\n  - {name: M, type: MESH, mesh: {file: \"%s\"}}\n", mesh);
+    lc_scene *ms = NULL;
+    CHECK(lc_scene_load_string(scene_text, "mesh.yaml", NULL, 0, &ms, &d) == LC_OK);
+    const char *folders[] = {"/", dir, sub};
+    for (int i = 0; ms && i < 3; i++) {
+        lc_scene_write_options_init(&o);
+        o.mesh_folder = folders[i];
+        if (i == 0)
+            snprintf(want, sizeof want, "mesh: {file: \"%s\"}", mesh + 1);
+        else
+            snprintf(want, sizeof want, "mesh: {file: \"%sm.obj\"}", i == 1 ? "" : "../");
+        CHECK(lc_scene_write_memory(ms, &o, &text, &size, &d) == LC_OK);
+        CHECK_STR_CONTAINS(text, want);
+        free(text);
+    }
+    lc_scene_destroy(ms);
+    unlink(mesh);
+    rmdir(sub);
     CHECK(rmdir(dir) == 0); /* nothing else was left behind */
     lc_scene_destroy(s);
 }
