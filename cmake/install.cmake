@@ -75,7 +75,16 @@ if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(LC_MAN_DIR ${CMAKE_BINARY_DIR}/man)
-set(LC_MAN_PAGES lucerna.1 lucerna-render.1 lucerna-falloff.1 lucerna-info.1 lucerna-scene.5)
+# lucerna(1), one lucerna-COMMAND(1) per "## `lucerna COMMAND`" section of docs/cli.md, and
+# lucerna-scene(5); a new command section gets its page without a change here.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/cli.md)
+file(STRINGS ${PROJECT_SOURCE_DIR}/docs/cli.md LC_CLI_SECTIONS REGEX "^## `lucerna [a-z]+`$")
+set(LC_MAN_PAGES lucerna.1)
+foreach(line ${LC_CLI_SECTIONS})
+  string(REGEX REPLACE "^## `lucerna ([a-z]+)`$" "lucerna-\\1.1" page "${line}")
+  list(APPEND LC_MAN_PAGES ${page})
+endforeach()
+list(APPEND LC_MAN_PAGES lucerna-scene.5)
 set(LC_MAN_OUT)
 foreach(p ${LC_MAN_PAGES})
   list(APPEND LC_MAN_OUT ${LC_MAN_DIR}/${p})
@@ -86,12 +95,15 @@ add_custom_command(OUTPUT ${LC_MAN_OUT}
           --docs ${PROJECT_SOURCE_DIR}/docs --version ${PROJECT_VERSION} --out ${LC_MAN_DIR}
   DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-man.py ${LC_DOC_SOURCES}
   COMMENT "Generating the man pages from docs/" VERBATIM)
-file(GLOB LC_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.c)
+# lc_keys prints the --set keys from the loader's field tables (not installed).
+add_executable(lc_keys ${PROJECT_SOURCE_DIR}/tools/keys/lc_keys.c)
+target_compile_options(lc_keys PRIVATE ${LC_WARNINGS})
+target_link_libraries(lc_keys PRIVATE lc_scene)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/completion/lucerna
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py
-          --cli $<TARGET_FILE:lucerna_cli> --src ${PROJECT_SOURCE_DIR}
+          --cli $<TARGET_FILE:lucerna_cli> --keys $<TARGET_FILE:lc_keys>
           --out ${CMAKE_BINARY_DIR}/completion/lucerna
-  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py ${LC_SCENE_SOURCES} lucerna_cli
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/gen-completion.py lucerna_cli lc_keys
   COMMENT "Generating the bash completion" VERBATIM)
 add_custom_target(lucerna_docs ALL DEPENDS ${LC_MAN_OUT} ${CMAKE_BINARY_DIR}/completion/lucerna)
 

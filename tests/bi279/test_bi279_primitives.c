@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Lucerna's mesh primitives against Blender 2.79's operators: each primitives/NAME.txt
  * (written by primitives.py inside Blender, see README.md) holds the vertices and polygons
  * bpy.ops.mesh.primitive_*_add built. What BI renders from a mesh is its geometry, not its

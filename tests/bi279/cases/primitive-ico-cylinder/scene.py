@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 import common
 import bpy
 common.frame(aa=False)
