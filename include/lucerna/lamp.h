@@ -109,6 +109,31 @@ bool lc_curve_update(lc_curve *curve, lc_compat compat);
  * result is clamped to [0, 1]; in 2.49 it never is. */
 float lc_curve_evaluate(const lc_curve *curve, lc_compat compat, float x);
 
+/* Editing, as Blender's curve widget (docs/panel.md). `selected` has one flag per point
+ * (LC_CURVE_MAX_POINTS entries of room) and moves with the points. */
+
+/* Inserts (x, y) with an AUTO handle before the first point of larger x (at the end if
+ * none), selects it alone (if selected is not NULL) and returns its index; -1 if the curve
+ * is full or x, y are not finite. The table is not rebuilt (call lc_curve_changed). */
+int lc_curve_insert(lc_curve *curve, bool *selected, float x, float y);
+
+/* Removes the selected points except the first and the last (a curve keeps ≥ 2 points);
+ * returns how many went. The table is not rebuilt. */
+int lc_curve_remove_selected(lc_curve *curve, bool *selected);
+
+/* Adds (dx, dy) to every selected point; with snap, each is then rounded to the 1/8 grid. */
+void lc_curve_move_selected(lc_curve *curve, const bool *selected, float dx, float dy, bool snap);
+
+/* curvemapping_changed: with use_clip, clamps the selected points into [0, 1]² as a group;
+ * sorts by x (stably); with remove_doubles and more than 2 points, removes the first point
+ * of the first adjacent pair closer than 0.01 (the second if the pair starts the curve);
+ * rebuilds the table (the result of lc_curve_update). */
+bool lc_curve_changed(lc_curve *curve, bool *selected, bool remove_doubles, lc_compat compat);
+
+/* Reset Curve: 2.79 gives the lamp default (0, 1) → (1, 0), 2.49 a rising (0, 0) → (1, 1);
+ * extend and use_clip are kept; table rebuilt. */
+void lc_curve_reset(lc_curve *curve, lc_compat compat);
+
 /* A new point lamp of that release (2.49 add_lamp, 2.79 BKE_lamp_init); curve built. */
 void lc_lamp_init(lc_lamp *lamp, lc_compat compat);
 
