@@ -89,6 +89,9 @@ foreach(m ${LC_MODULES})
   endif()
 endforeach()
 
+# `lucerna panel`'s web server: a library of its own, linked by the CLI only.
+add_subdirectory(src/panel)
+
 # The model alone, for embedding: core + qmc + lamp.
 add_library(lucerna_lamp INTERFACE)
 target_link_libraries(lucerna_lamp INTERFACE lc_lamp lc_qmc lc_core)
@@ -102,7 +105,7 @@ add_executable(lucerna_cli ${LC_CLI_SRC})
 set_target_properties(lucerna_cli PROPERTIES OUTPUT_NAME lucerna)
 target_compile_options(lucerna_cli PRIVATE ${LC_WARNINGS})
 target_compile_definitions(lucerna_cli PRIVATE LC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lucerna_cli PRIVATE lucerna ${CMAKE_DL_LIBS})
+target_link_libraries(lucerna_cli PRIVATE lucerna lc_panel ${CMAKE_DL_LIBS})
 # cairo's headers only: cairo_dl.c opens the library when a plot is drawn.
 target_include_directories(lucerna_cli SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_compile_definitions(lucerna_cli PRIVATE LC_CAIRO_SONAME="${LC_CAIRO_SONAME}")

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "scene/lamp_schema.h"
 #include "scene/values.h"
 
 static const char *const lamp_keys[] = {
@@ -171,4 +172,27 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
         *lamp = *l;
     free(l);
     return ok;
+}
+
+const char *const *lc_lamp_key_names(void)
+{
+    return lamp_keys;
+}
+
+const char *const *lc_lamp_enum_names(const char *key, lc_compat compat)
+{
+    bool old = compat == LC_COMPAT_249;
+    if (!strcmp(key, "type"))
+        return lamp_type_names;
+    if (!strcmp(key, "falloff_type"))
+        return old ? falloff_names_249 : falloff_names;
+    if (!strcmp(key, "shadow_method"))
+        return shadow_method_names;
+    if (!strcmp(key, "shadow_ray_sample_method"))
+        return sample_method_names;
+    if (!strcmp(key, "handle_types"))
+        return old ? handle_names_249 : handle_names;
+    if (!strcmp(key, "extend"))
+        return extend_names;
+    return NULL;
 }

@@ -398,6 +398,52 @@ static lc_status prescan(const unsigned char *p, size_t size, const char *file, 
     return LC_OK;
 }
 
+/* A scalar token's byte span; a quoted one widened to its quotes. */
+static void token_span(struct fy_token *tok, size_t size, enum fy_scalar_style style,
+                       lc_yaml_node *node)
+{
+    const struct fy_mark *sm = fy_token_start_mark(tok), *em = fy_token_end_mark(tok);
+    if (!sm || !em || sm->input_pos > em->input_pos || (size_t)em->input_pos > size)
+        return;
+    node->start = (size_t)sm->input_pos;
+    node->end = (size_t)em->input_pos;
+    if ((style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED) && node->start > 0 &&
+        node->end < size) {
+        node->start--;
+        node->end++;
+    }
+}
+
+/* A collection's end: after its closing bracket (flow), or the end of its last child. */
+static void close_span(lc_yaml_node *node, struct fy_event *e, const char *data, size_t size)
+{
+    size_t n = node->kind == LC_YAML_MAPPING ? 2 * node->count : node->count;
+    size_t end = node->start;
+    for (size_t i = 0; i < n; i++)
+        if (node->items[i]->end > end)
+            end = node->items[i]->end;
+    if (node->flow) {
+        const struct fy_mark *m = fy_event_end_mark(e);
+        size_t at = m ? (size_t)m->input_pos : end;
+        if (at > size)
+            at = size;
+        /* The mark may sit on or after the closing bracket: end just past it. */
+        char close = data[node->start] == '[' ? ']' : '}';
+        size_t k = at > end ? at : end;
+        while (k > end && data[k - 1] != close)
+            k--;
+        if (k > end && data[k - 1] == close)
+            end = k;
+        else {
+            k = end;
+            while (k < size && data[k] != close)
+                k++;
+            end = k < size ? k + 1 : size;
+        }
+    }
+    node->end = end;
+}
+
 lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml_node **out,
                         lc_diag *diag)
 {
@@ -467,6 +513,8 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
                               !is_str_tag(e->scalar.tag);
             if (node && !e->scalar.value)
                 node->plain = true; /* an empty value is a null */
+            if (node && e->scalar.value)
+                token_span(e->scalar.value, size, style, node);
             /* libfyaml marks a quoted scalar after its opening quote: cite the quote. */
             if (node && e->scalar.value && node->column > 1 &&
                 (style == FYSS_SINGLE_QUOTED || style == FYSS_DOUBLE_QUOTED))
@@ -483,11 +531,20 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
             }
             node = lc_yaml_new(e->type == FYET_MAPPING_START ? LC_YAML_MAPPING : LC_YAML_SEQUENCE,
                                file, line, column);
+            if (node) {
+                const struct fy_mark *m = fy_event_start_mark(e);
+                if (m && (size_t)m->input_pos < size) {
+                    node->start = node->end = (size_t)m->input_pos;
+                    node->flow = data[node->start] == '[' || data[node->start] == '{';
+                }
+            }
             break;
         case FYET_SEQUENCE_END:
         case FYET_MAPPING_END:
-            if (depth > 0)
+            if (depth > 0) {
                 depth--;
+                close_span(stack[depth].node, e, data, size);
+            }
             break;
         default:
             break;

@@ -20,6 +20,12 @@ struct lc_yaml_node {
     char *text;       /* scalar text (NUL-terminated, escapes resolved) */
     size_t length;    /* bytes in text (may hold NULs from \0 escapes) */
     bool plain;       /* an unquoted scalar: may be a number, bool or null */
+    /* Byte span [start, end) of the node in its source text, for in-place edits (the panel's
+     * Save): a scalar's token (quotes included), a flow collection from its bracket through
+     * the closing one, a block collection from its first token to the end of its last
+     * descendant. Both 0 for nodes that were not parsed (created by lc_yaml_new). */
+    size_t start, end;
+    bool flow;        /* a collection written in flow style ({…} or […]) */
     /* sequence: items[0 … count-1]; mapping: keys items[2i], values items[2i+1] */
     lc_yaml_node **items;
     size_t count, capacity; /* count = items for a sequence, pairs for a mapping */

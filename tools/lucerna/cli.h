@@ -4,4 +4,5 @@
 int lc_cli_falloff(int argc, char **argv);
 int lc_cli_render(int argc, char **argv);
 int lc_cli_info(int argc, char **argv);
+int lc_cli_panel(int argc, char **argv);
 #endif

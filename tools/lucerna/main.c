@@ -11,6 +11,7 @@ static const char usage[] =
     "  render    render a scene to PNG, EXR or PFM\n"
     "  info      summarise a scene: objects, triangles, lamps, warnings\n"
     "  falloff   print a lamp's distance falloff\n"
+    "  panel     serve a local web page to light a scene live\n"
     "\n"
     "  lucerna --version       print the version\n"
     "  lucerna --help          this text\n"
@@ -37,6 +38,8 @@ int main(int argc, char **argv)
         return lc_cli_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "falloff"))
         return lc_cli_falloff(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info or falloff\n%s", cmd, usage);
+    if (!strcmp(cmd, "panel"))
+        return lc_cli_panel(argc - 1, argv + 1);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff or panel\n%s", cmd, usage);
     return 2;
 }
