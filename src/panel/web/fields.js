@@ -17,6 +17,8 @@ function snapStep(f) {
 }
 
 export function numberField(f, onChange) {
+  // JSON has no infinity: an unbounded hard maximum comes as null.
+  f = { ...f, max: f.max ?? Infinity, min: f.min ?? -Infinity };
   const el = document.createElement('div');
   el.className = 'num' + (f.widget === 'slider' ? ' slider' : '');
   el.tabIndex = 0;
