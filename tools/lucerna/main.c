@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The lucerna command: dispatches to one file per command. */
 #include <stdio.h>
 #include <string.h>
@@ -11,6 +12,7 @@ static const char usage[] =
     "  render    render a scene to PNG, EXR or PFM\n"
     "  info      summarise a scene: objects, triangles, lamps, warnings\n"
     "  falloff   print a lamp's distance falloff\n"
+    "  convert   write a scene as a complete Lucerna scene file (YAML or JSON)\n"
     "  panel     serve a local web page to light a scene live\n"
     "\n"
     "  lucerna --version       print the version\n"
@@ -38,8 +40,10 @@ int main(int argc, char **argv)
         return lc_cli_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "falloff"))
         return lc_cli_falloff(argc - 1, argv + 1);
+    if (!strcmp(cmd, "convert"))
+        return lc_cli_convert(argc - 1, argv + 1);
     if (!strcmp(cmd, "panel"))
         return lc_cli_panel(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff or panel\n%s", cmd, usage);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff, convert or panel\n%s", cmd, usage);
     return 2;
 }
