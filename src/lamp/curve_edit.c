@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Editing a Custom Curve the way Blender's curve widget does (colortools.c `curvemap_insert`,
  * `curvemap_remove`, `curvemapping_changed`, `curvemap_reset`; interface_handlers.c's drag
  * snap), for `lucerna panel`: the page sends gestures, these functions apply them, so the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # lucerna panel's server (docs/panel.md): its own static library over the scene loader and
 # the renderer; the page's files are embedded at build time, never served from disk.
 pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd)

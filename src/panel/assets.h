@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The page's files, built into the binary (embed.cmake turns src/panel/web/ into C arrays). */
 #ifndef LC_PANEL_ASSETS_H
 #define LC_PANEL_ASSETS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "panel/edits.h"
 
 #include <stdio.h>
@@ -20,11 +21,7 @@ void lc_edits_free(lc_edits *e)
 
 static char *dup(const char *s)
 {
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
+    return strdup(s); /* POSIX 2008 (_POSIX_C_SOURCE) */
 }
 
 bool lc_edits_copy(lc_edits *dst, const lc_edits *src)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The panel's edits: one YAML value per (lamp object, lamp key), turned into the --set lines
  * the CLI accepts, and spliced into the scene file's bytes by Save. */
 #ifndef LC_PANEL_EDITS_H

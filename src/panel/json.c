@@ -1,4 +1,7 @@
+/* SPDX-License-Identifier: MIT */
 #include "panel/json.h"
+
+#include "scene/tree.h"
 
 #include <libfyaml.h>
 #include <math.h>
@@ -86,24 +89,13 @@ void lc_buf_free(lc_buf *b)
     memset(b, 0, sizeof *b);
 }
 
-static void quiet(struct fy_diag *diag, void *user, const char *buf, size_t len)
-{
-    (void)diag, (void)user, (void)buf, (void)len;
-}
-
 struct fy_document *lc_json_parse(const char *text, size_t len, char *err, size_t err_size)
 {
-    struct fy_diag_cfg dcfg;
-    fy_diag_cfg_default(&dcfg);
-    dcfg.fp = NULL;
-    dcfg.output_fn = quiet;
-    dcfg.colorize = false;
-    struct fy_diag *diag = fy_diag_create(&dcfg);
+    struct fy_diag *diag = lc_yaml_quiet_diag();
     if (!diag) {
         snprintf(err, err_size, "out of memory");
         return NULL;
     }
-    fy_diag_set_collect_errors(diag, true);
     struct fy_parse_cfg cfg = {0};
     cfg.flags = FYPCF_QUIET | FYPCF_JSON_FORCE;
     cfg.diag = diag;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Small JSON helpers for the panel: an append buffer that writes JSON, and strict parsing of
  * request bodies with libfyaml (FYPCF_JSON_FORCE). */
 #ifndef LC_PANEL_JSON_H

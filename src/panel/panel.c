@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The panel server (panel.h, docs/panel.md): libmicrohttpd with a thread per connection,
  * one render worker with a generation counter, an undo history of edit lists. */
 #include "panel/panel.h"
@@ -28,6 +29,7 @@
 #include "panel/json.h"
 #include "scene/lamp_schema.h"
 #include "scene/scene.h"
+#include "scene/tree.h"
 
 enum { HISTORY_MAX = 256, NAME_MAX_LEN = 256 };
 
@@ -127,41 +129,6 @@ static void take_names(lc_panel *p, const lc_scene *s)
     }
 }
 
-static lc_status read_file(const char *path, char **out, size_t *len, lc_diag *diag)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return lc_diag_set(diag, LC_ERROR_IO, path, 0, 0, "", "cannot open: %s", strerror(errno));
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    for (;;) {
-        if (n + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 8192;
-            char *b = realloc(buf, cap);
-            if (!b) {
-                free(buf);
-                fclose(f);
-                return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, "", "out of memory");
-            }
-            buf = b;
-        }
-        size_t r = fread(buf + n, 1, 4096, f);
-        n += r;
-        if (r < 4096)
-            break;
-    }
-    bool bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        free(buf);
-        return lc_diag_set(diag, LC_ERROR_IO, path, 0, 0, "", "cannot read");
-    }
-    buf[n] = '\0';
-    *out = buf;
-    *len = n;
-    return LC_OK;
-}
-
 static void reset_history(lc_panel *p)
 {
     for (int i = 0; i < p->hist_count; i++)
@@ -183,7 +150,7 @@ static void reload_file(lc_panel *p)
     p->error[0] = '\0';
     reset_history(p);
     free_names(p);
-    lc_status st = read_file(p->path, &p->text, &p->text_len, &diag);
+    lc_status st = lc_scene_read_file(p->path, &p->text, &p->text_len, &diag);
     if (st == LC_OK)
         st = lc_scene_load_string(p->text, p->path, NULL, 0, &p->scene, &diag);
     if (st != LC_OK) {
@@ -196,7 +163,7 @@ static void reload_file(lc_panel *p)
 
 /* ---- Values as JSON and as YAML ---- */
 
-static int enum_index(const lc_lamp_field *f, const lc_lamp *lamp)
+static int enum_index(const lc_lamp_ui_field *f, const lc_lamp *lamp)
 {
     int v;
     memcpy(&v, (const char *)lamp + f->offset, sizeof v);
@@ -250,35 +217,35 @@ static void curve_json(lc_buf *b, const lc_curve *c, const bool *selected, lc_co
     lc_buf_add(b, "]}", 2);
 }
 
-static void value_json(lc_buf *b, const lc_lamp_field *f, const lc_lamp *lamp, lc_compat compat)
+static void value_json(lc_buf *b, const lc_lamp_ui_field *f, const lc_lamp *lamp, lc_compat compat)
 {
     const char *at = (const char *)lamp + f->offset;
     switch (f->kind) {
-    case LC_FIELD_FLOAT: {
+    case LC_UI_FLOAT: {
         float v;
         memcpy(&v, at, sizeof v);
         lc_buf_num(b, v);
         break;
     }
-    case LC_FIELD_INT: {
+    case LC_UI_INT: {
         int v;
         memcpy(&v, at, sizeof v);
         lc_buf_printf(b, "%d", v);
         break;
     }
-    case LC_FIELD_BOOL: {
+    case LC_UI_BOOL: {
         bool v;
         memcpy(&v, at, sizeof v);
         lc_buf_printf(b, "%s", v ? "true" : "false");
         break;
     }
-    case LC_FIELD_ENUM: {
+    case LC_UI_ENUM: {
         const char *const *names = lc_lamp_enum_names(f->key, LC_COMPAT_279);
         int i = enum_index(f, lamp);
         lc_buf_str(b, names && i >= 0 ? names[i] : "");
         break;
     }
-    case LC_FIELD_COLOR: {
+    case LC_UI_COLOR: {
         float v[3];
         memcpy(v, at, sizeof v);
         lc_buf_printf(b, "[");
@@ -290,7 +257,7 @@ static void value_json(lc_buf *b, const lc_lamp_field *f, const lc_lamp *lamp, l
         lc_buf_printf(b, "]");
         break;
     }
-    case LC_FIELD_CURVE:
+    case LC_UI_CURVE:
         curve_json(b, &lamp->falloff_curve, NULL, compat);
         break;
     }
@@ -314,7 +281,7 @@ static void curve_yaml(lc_buf *b, const lc_curve *c, lc_compat compat)
 static void lamp_json(lc_buf *b, const lc_lamp *lamp, lc_compat compat)
 {
     int n;
-    const lc_lamp_field *fields = lc_lamp_fields(&n);
+    const lc_lamp_ui_field *fields = lc_lamp_ui_fields(&n);
     lc_buf_add(b, "{", 1);
     for (int i = 0; i < n; i++) {
         if (i)
@@ -362,13 +329,13 @@ static void enum_label(const char *name, lc_compat compat, char *out, size_t siz
 static void schema_json(lc_buf *b, lc_compat compat)
 {
     int n;
-    const lc_lamp_field *fields = lc_lamp_fields(&n);
+    const lc_lamp_ui_field *fields = lc_lamp_ui_fields(&n);
     lc_lamp def;
     lc_lamp_init(&def, compat);
     lc_buf_printf(b, "{\"compat\":\"%s\",\"fields\":[", compat == LC_COMPAT_249 ? "2.49" : "2.79");
     bool first = true;
     for (int i = 0; i < n; i++) {
-        const lc_lamp_field *f = &fields[i];
+        const lc_lamp_ui_field *f = &fields[i];
         const lc_field_ui *u = &f->ui[compat];
         if (!u->label)
             continue;
@@ -400,7 +367,7 @@ static void schema_json(lc_buf *b, lc_compat compat)
         lc_buf_printf(b, ",\"set\":\"objects.LAMP.lamp.%s=VALUE\",\"default\":", f->key);
         value_json(b, f, &def, compat);
         const char *const *names = lc_lamp_enum_names(f->key, compat);
-        if (f->kind == LC_FIELD_ENUM && names) {
+        if (f->kind == LC_UI_ENUM && names) {
             lc_buf_add(b, ",\"options\":[", 12);
             for (int k = 0; names[k]; k++) {
                 char label[64];
@@ -413,7 +380,7 @@ static void schema_json(lc_buf *b, lc_compat compat)
             }
             lc_buf_add(b, "]", 1);
         }
-        if (f->kind == LC_FIELD_CURVE) {
+        if (f->kind == LC_UI_CURVE) {
             const char *const *hn = lc_lamp_enum_names("handle_types", compat);
             lc_buf_add(b, ",\"handle_types\":[", 17);
             for (int k = 0; hn[k]; k++) {
@@ -482,25 +449,14 @@ static void state_json(lc_panel *p, lc_buf *b)
             lc_buf_printf(b, "%s{\"name\":", first ? "" : ",");
             first = false;
             lc_buf_str(b, o->name);
-            lc_buf_add(b, ",\"min\":[", 8);
-            for (int k = 0; k < 3; k++) {
-                float s = fabsf(o->scale[k]) * r;
-                float lo = o->location[k] - s;
-                if (k == 2 && o->mesh.source == LC_MESH_PRIMITIVE &&
-                    o->mesh.primitive.type == LC_PRIMITIVE_PLANE)
-                    lo = o->location[k];
-                lc_buf_printf(b, "%s", k ? "," : "");
-                lc_buf_num(b, lo);
-            }
-            lc_buf_add(b, "],\"max\":[", 9);
-            for (int k = 0; k < 3; k++) {
-                float s = fabsf(o->scale[k]) * r;
-                float hi = o->location[k] + s;
-                if (k == 2 && o->mesh.source == LC_MESH_PRIMITIVE &&
-                    o->mesh.primitive.type == LC_PRIMITIVE_PLANE)
-                    hi = o->location[k];
-                lc_buf_printf(b, "%s", k ? "," : "");
-                lc_buf_num(b, hi);
+            bool flat = o->mesh.source == LC_MESH_PRIMITIVE && o->mesh.primitive.type == LC_PRIMITIVE_PLANE;
+            for (int side = 0; side < 2; side++) {
+                lc_buf_add(b, side ? "],\"max\":[" : ",\"min\":[", side ? 9 : 8);
+                for (int k = 0; k < 3; k++) {
+                    float s = k == 2 && flat ? 0.0f : fabsf(o->scale[k]) * r;
+                    lc_buf_printf(b, "%s", k ? "," : "");
+                    lc_buf_num(b, o->location[k] + (side ? s : -s));
+                }
             }
             lc_buf_add(b, "]}", 2);
         }
@@ -845,19 +801,19 @@ static enum MHD_Result lamp_error(struct MHD_Connection *c, int code, const char
 }
 
 /* The YAML text of a JSON value for field f, clamped to the hard range; false with msg. */
-static bool value_yaml(const lc_lamp_field *f, struct fy_node *v, lc_compat compat, lc_buf *out,
+static bool value_yaml(const lc_lamp_ui_field *f, struct fy_node *v, lc_compat compat, lc_buf *out,
                        char *msg, size_t size)
 {
     double d;
     bool bv;
     switch (f->kind) {
-    case LC_FIELD_FLOAT:
-    case LC_FIELD_INT:
+    case LC_UI_FLOAT:
+    case LC_UI_INT:
         if (!lc_json_number(v, &d)) {
             snprintf(msg, size, "expected a number for %s", f->key);
             return false;
         }
-        if (f->kind == LC_FIELD_INT)
+        if (f->kind == LC_UI_INT)
             d = floor(d + 0.5);
         if (d < f->hard_min)
             d = f->hard_min;
@@ -865,19 +821,19 @@ static bool value_yaml(const lc_lamp_field *f, struct fy_node *v, lc_compat comp
             d = f->hard_max;
         if (f->min_open && d <= f->hard_min) /* the smallest value the panel offers */
             d = f->ui[compat].soft_min > f->hard_min ? f->ui[compat].soft_min : f->hard_min + 1e-3;
-        if (f->kind == LC_FIELD_INT)
+        if (f->kind == LC_UI_INT)
             lc_buf_printf(out, "%d", (int)d);
         else
             lc_buf_printf(out, "%.9g", (double)(float)d);
         return true;
-    case LC_FIELD_BOOL:
+    case LC_UI_BOOL:
         if (!lc_json_bool(v, &bv)) {
             snprintf(msg, size, "expected true or false for %s", f->key);
             return false;
         }
         lc_buf_printf(out, "%s", bv ? "true" : "false");
         return true;
-    case LC_FIELD_ENUM: {
+    case LC_UI_ENUM: {
         char name[64];
         const char *const *names = lc_lamp_enum_names(f->key, compat);
         if (lc_json_string(v, name, sizeof name))
@@ -893,7 +849,7 @@ static bool value_yaml(const lc_lamp_field *f, struct fy_node *v, lc_compat comp
             snprintf(msg + o, size - o, " for %s", f->key);
         return false;
     }
-    case LC_FIELD_COLOR: {
+    case LC_UI_COLOR: {
         if (!v || fy_node_get_type(v) != FYNT_SEQUENCE || fy_node_sequence_item_count(v) != 3) {
             snprintf(msg, size, "expected [r, g, b] for %s", f->key);
             return false;
@@ -911,7 +867,7 @@ static bool value_yaml(const lc_lamp_field *f, struct fy_node *v, lc_compat comp
                       (double)(float)rgb[2]);
         return true;
     }
-    case LC_FIELD_CURVE:
+    case LC_UI_CURVE:
         snprintf(msg, size, "falloff_curve is edited through /api/curve");
         return false;
     }
@@ -926,7 +882,7 @@ static enum MHD_Result api_set(lc_panel *p, struct MHD_Connection *c, struct fy_
         return lamp_error(c, obj, name, p);
     if (!lc_json_string(lc_json_get(root, "key"), key, sizeof key))
         return send_error(c, 400, "key", "expected \"key\": a lamp key (a string)");
-    const lc_lamp_field *f = lc_lamp_field_find(key);
+    const lc_lamp_ui_field *f = lc_lamp_ui_find(key);
     if (!f || !f->ui[p->compat].label)
         return send_error(c, 400, "key", "unknown lamp key \"%s\"", key);
     struct fy_node *v = lc_json_get(root, "value");

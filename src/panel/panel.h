@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* `lucerna panel`: a local web page to light a scene live (docs/panel.md). The server keeps
  * the scene file's bytes and a list of edits (--set lines, one per lamp key), renders the
  * edited scene progressively in a worker thread, and writes nothing until Save or Render. */

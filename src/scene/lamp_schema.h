@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The lamp keys as the panel shows them (docs/panel.md): Blender's label, panel, order,
  * ranges and steps for each release, next to the validator's key table (lamp_keys.c), so
  * `lucerna panel` serves its controls from here and a new key needs one row, not a second
@@ -11,9 +12,9 @@
 
 #include "lucerna/lamp.h"
 
-typedef enum lc_field_kind {
-    LC_FIELD_FLOAT, LC_FIELD_INT, LC_FIELD_BOOL, LC_FIELD_ENUM, LC_FIELD_COLOR, LC_FIELD_CURVE
-} lc_field_kind;
+typedef enum lc_ui_kind {
+    LC_UI_FLOAT, LC_UI_INT, LC_UI_BOOL, LC_UI_ENUM, LC_UI_COLOR, LC_UI_CURVE
+} lc_ui_kind;
 
 /* How the page draws a control. */
 typedef enum lc_field_widget {
@@ -33,20 +34,20 @@ typedef struct lc_field_ui {
     const char *show_if;    /* "key=NAME|NAME" or "key!=NAME": shown only then; NULL always */
 } lc_field_ui;
 
-typedef struct lc_lamp_field {
+typedef struct lc_lamp_ui_field {
     const char *key;        /* the key of a scene's `lamp` mapping */
-    lc_field_kind kind;
+    lc_ui_kind kind;
     size_t offset;          /* of the value in lc_lamp */
     double hard_min, hard_max; /* what the validator accepts (min_open: > hard_min) */
     bool min_open;
     int enum_base;          /* stored value = name index + enum_base */
     const char *tip;
     lc_field_ui ui[2];      /* by lc_compat */
-} lc_lamp_field;
+} lc_lamp_ui_field;
 
 /* The rows, in the validator's key order; *count gets their number. */
-const lc_lamp_field *lc_lamp_fields(int *count);
-const lc_lamp_field *lc_lamp_field_find(const char *key);
+const lc_lamp_ui_field *lc_lamp_ui_fields(int *count);
+const lc_lamp_ui_field *lc_lamp_ui_find(const char *key);
 
 /* From lamp_keys.c: the validator's keys (NULL-terminated) and an enum key's names for a
  * release (also "handle_types" and "extend" of falloff_curve); NULL for other keys. */

@@ -688,10 +688,10 @@ lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
                                 out, diag);
 }
 
-lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
-                        lc_scene **out, lc_diag *diag)
+lc_status lc_scene_read_file(const char *path, char **out, size_t *out_size, lc_diag *diag)
 {
     *out = NULL;
+    *out_size = 0;
     errno = 0;
     FILE *f = fopen(path, "rb");
     if (!f)
@@ -726,8 +726,31 @@ lc_status lc_scene_load(const char *path, const char *const *sets, int set_count
         cap *= 2;
     }
     fclose(f);
+    if (data && size == cap) { /* room for the terminating NUL */
+        char *bigger = realloc(data, cap + 1);
+        if (!bigger)
+            free(data);
+        data = bigger;
+    }
     if (!data)
         return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, "", "out of memory");
+    if (st != LC_OK) {
+        free(data);
+        return st;
+    }
+    data[size] = '\0';
+    *out = data;
+    *out_size = size;
+    return LC_OK;
+}
+
+lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
+                        lc_scene **out, lc_diag *diag)
+{
+    *out = NULL;
+    char *data = NULL;
+    size_t size = 0;
+    lc_status st = lc_scene_read_file(path, &data, &size, diag);
     if (st == LC_OK)
         st = load(data, size, path, sets, set_count, out, diag);
     free(data);

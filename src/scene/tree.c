@@ -445,6 +445,19 @@ static void close_span(lc_yaml_node *node, struct fy_event *e, const char *data,
     node->end = end;
 }
 
+struct fy_diag *lc_yaml_quiet_diag(void)
+{
+    struct fy_diag_cfg dcfg;
+    fy_diag_cfg_default(&dcfg);
+    dcfg.fp = NULL;
+    dcfg.output_fn = quiet_output;
+    dcfg.colorize = false;
+    struct fy_diag *fdiag = fy_diag_create(&dcfg);
+    if (fdiag)
+        fy_diag_set_collect_errors(fdiag, true);
+    return fdiag;
+}
+
 lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml_node **out,
                         lc_diag *diag)
 {
@@ -452,15 +465,9 @@ lc_status lc_yaml_parse(const char *data, size_t size, const char *file, lc_yaml
     lc_status pre = prescan((const unsigned char *)data, size, file, diag);
     if (pre != LC_OK)
         return pre;
-    struct fy_diag_cfg dcfg;
-    fy_diag_cfg_default(&dcfg);
-    dcfg.fp = NULL;
-    dcfg.output_fn = quiet_output;
-    dcfg.colorize = false;
-    struct fy_diag *fdiag = fy_diag_create(&dcfg);
+    struct fy_diag *fdiag = lc_yaml_quiet_diag();
     if (!fdiag)
         return lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
-    fy_diag_set_collect_errors(fdiag, true);
     struct fy_parse_cfg cfg = {0};
     cfg.flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 | FYPCF_JSON_NONE;
     cfg.diag = fdiag;

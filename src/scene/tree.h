@@ -54,4 +54,13 @@ lc_yaml_node *lc_yaml_get(const lc_yaml_node *map, const char *key);
 /* A plain null (`~`, `null`, empty). */
 bool lc_yaml_is_null(const lc_yaml_node *node);
 
+/* A scene file's bytes, NUL-terminated (*size excludes the NUL), with the loader's messages
+ * ("cannot open the scene: …", at most 1 GiB). Defined in load.c. */
+lc_status lc_scene_read_file(const char *path, char **data, size_t *size, lc_diag *diag);
+
+struct fy_diag;
+/* A libfyaml diagnostic object that prints nothing and collects errors (free with
+ * fy_diag_unref after turning collection off); NULL if out of memory. */
+struct fy_diag *lc_yaml_quiet_diag(void);
+
 #endif

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The panel's HTTP API in C (raw sockets, port 0) and its page in Chromium (node --test).
 lc_test(panel_api panel/test_panel_api.c panel lc_panel lucerna)
 find_program(LC_NODE node)

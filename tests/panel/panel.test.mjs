@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Browser tests of `lucerna panel` in Debian's Chromium (playwright-core, no download).
 // Each test starts the server on a copy of a test scene (port 0, the URL read from its
 // output) and kills it by pid at the end. Run: node --test tests/panel/ (needs LC_CLI).

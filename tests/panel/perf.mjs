@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // docs/performance.md's panel numbers (not a test): edit → first (coarse) preview and → the
 // full-quality image, as the page sees them, and the server's memory after 1000 edits.
 // Usage: node tests/panel/perf.mjs build/lucerna examples/receding-spheres.yaml [screenshot.png]

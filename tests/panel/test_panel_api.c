@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The panel's HTTP API over raw sockets: the server on port 0 with a fixed token, on a copy
  * of tests/panel/scene.yaml. Schema, edits and clamping, every bad request's status and
  * JSON message, Host/Origin/token checks, undo/redo, and the Save round trip: the file

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Curve editing (lc_curve_insert, _remove_selected, _move_selected, _changed, _reset) against
  * Blender's curve-widget rules (docs/panel.md, lamp-panel notes §1.2-§1.6), values by hand. */
 #include "check.h"

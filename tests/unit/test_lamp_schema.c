@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The panel's lamp schema (src/scene/lamp_schema.c) against the validator: every key of the
  * `lamp` mapping has exactly one row and every row is a key; every numeric hard range is
  * what loading accepts (the bound itself in, just outside it out); every release that shows
@@ -29,7 +30,7 @@ static bool accepts(lc_compat compat, const char *key, double v, bool is_int)
 int main(void)
 {
     int n;
-    const lc_lamp_field *f = lc_lamp_fields(&n);
+    const lc_lamp_ui_field *f = lc_lamp_ui_fields(&n);
     const char *const *keys = lc_lamp_key_names();
     int nkeys = 0;
     for (; keys[nkeys]; nkeys++) {
@@ -42,13 +43,13 @@ int main(void)
     }
     CHECK(nkeys == n);
     for (int i = 0; i < n; i++) {
-        CHECK(lc_lamp_field_find(f[i].key) == &f[i]);
+        CHECK(lc_lamp_ui_find(f[i].key) == &f[i]);
         CHECK(f[i].ui[LC_COMPAT_279].label != NULL); /* 2.79 shows every key */
-        if (f[i].kind == LC_FIELD_ENUM)
+        if (f[i].kind == LC_UI_ENUM)
             CHECK(lc_lamp_enum_names(f[i].key, LC_COMPAT_249) != NULL);
-        if (f[i].kind != LC_FIELD_FLOAT && f[i].kind != LC_FIELD_INT)
+        if (f[i].kind != LC_UI_FLOAT && f[i].kind != LC_UI_INT)
             continue;
-        bool is_int = f[i].kind == LC_FIELD_INT;
+        bool is_int = f[i].kind == LC_UI_INT;
         double lo = f[i].hard_min, hi = f[i].hard_max, eps = is_int ? 1 : 1e-3;
         CHECK(accepts(LC_COMPAT_279, f[i].key, lo, is_int) == !f[i].min_open);
         CHECK(!accepts(LC_COMPAT_279, f[i].key, lo - eps, is_int));
@@ -67,8 +68,8 @@ int main(void)
         }
     }
     /* The Inverse Coefficients keys only exist in 2.79's panel. */
-    CHECK(lc_lamp_field_find("constant_coefficient")->ui[LC_COMPAT_249].label == NULL);
-    CHECK(!strcmp(lc_lamp_field_find("distance")->ui[LC_COMPAT_249].label, "Dist"));
-    CHECK(!strcmp(lc_lamp_field_find("distance")->ui[LC_COMPAT_279].label, "Distance"));
+    CHECK(lc_lamp_ui_find("constant_coefficient")->ui[LC_COMPAT_249].label == NULL);
+    CHECK(!strcmp(lc_lamp_ui_find("distance")->ui[LC_COMPAT_249].label, "Dist"));
+    CHECK(!strcmp(lc_lamp_ui_find("distance")->ui[LC_COMPAT_279].label, "Distance"));
     return lc_check_finish();
 }

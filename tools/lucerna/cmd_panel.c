@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna panel SCENE: serves the Lamp panel page (docs/panel.md) until Ctrl+C. */
 #include <pthread.h>
 #include <signal.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Lamp panel page (docs/panel.md). Plain ES modules, no build step; the server is the
 // source of truth for values, ranges (/api/schema), the curve maths and the image.
 import { numberField, toggleField, menuField, rowField, colorField, shown } from './fields.js';

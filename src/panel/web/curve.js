@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Falloff Curve editor: Blender 2.79's curve-widget gestures (docs/panel.md). Every
 // curve operation (insert, move with group clamping, sorting, snapping, removing doubles,
 // handles, the 257-entry table) runs in the library on the server (/api/curve); this file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Blender-like controls built from the server's schema (/api/schema): number fields and
 // sliders (drag, Ctrl snaps, Shift is finer, Esc cancels, double-click or Enter types,
 // Backspace resets to the new-lamp default), toggles, menus, button rows, colour swatches.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The top and side views (objects' bounds, lamps as circled dots, the dotted Sphere circle
 // of radius Dist) and the falloff plot (the real lamp code's numbers from /api/falloff).
 
