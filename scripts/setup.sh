@@ -12,6 +12,12 @@ command -v node >/dev/null 2>&1 || PACKAGES="$PACKAGES nodejs"
 command -v npm >/dev/null 2>&1 || PACKAGES="$PACKAGES npm"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
 PACKAGES="$PACKAGES clang libclang-rt-14-dev"
+# Python 3 and NumPy for python/ and its tests; man-db and groff for the man page test.
+PACKAGES="$PACKAGES python3 python3-numpy man-db groff-base"
+# `scripts/setup.sh --deb`: also what `make deb` and `make deb-check` need.
+if [ "${1:-}" = "--deb" ]; then
+  PACKAGES="$PACKAGES debhelper dh-python dpkg-dev lintian fakeroot"
+fi
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene/fields.h"
+#include "scene/keys.h"
 #include "scene/lamp_schema.h"
 
 static bool compat_gated(lc_load_ctx *c, const lc_yaml_node *node, const char *path,
@@ -56,7 +56,7 @@ static bool parse_points(lc_load_ctx *c, const lc_yaml_node *node, const char *p
 static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                         lc_curve *curve)
 {
-    if (!lc_check_fields(c, map, path, lc_curve_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_curve, ~0u))
         return false;
     char p[LC_DIAG_PATH_MAX];
     const lc_yaml_node *points = lc_yaml_get(map, "points");
@@ -92,14 +92,14 @@ static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *pat
 
 bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc_lamp *lamp)
 {
-    if (!lc_check_fields(c, map, path, lc_lamp_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_lamp, ~0u))
         return false;
     /* Work on a copy so that *lamp is untouched on failure (lc_lamp_apply_sets). */
     lc_lamp *l = malloc(sizeof *l);
     if (!l)
         return lc_fail_nomem(c, map, path);
     *l = *lamp;
-    bool ok = lc_get_fields(c, map, path, lc_lamp_fields, ~0u, l);
+    bool ok = lc_get_keys(c, map, path, lc_keys_lamp, ~0u, l);
     if (ok && l->falloff_type == LC_FALLOFF_INVERSE_COEFFICIENTS && c->compat == LC_COMPAT_249) {
         char p[LC_DIAG_PATH_MAX];
         lc_path_key(p, path, "falloff_type");
@@ -122,12 +122,12 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
     return ok;
 }
 
-/* For the panel's schema (lamp_schema.h): the key names and enum names of lc_lamp_fields. */
+/* For the panel's schema (lamp_schema.h): the key names and enum names of lc_keys_lamp. */
 const char *const *lc_lamp_key_names(void)
 {
-    static const char *names[LC_FIELDS_MAX + 1];
+    static const char *names[LC_KEYS_MAX + 1];
     if (!names[0])
-        lc_field_names(lc_lamp_fields, ~0u, names);
+        lc_key_names(lc_keys_lamp, ~0u, names);
     return names;
 }
 
@@ -140,8 +140,8 @@ const char *const *lc_lamp_enum_names(const char *key, lc_compat compat)
         return old ? lc_handle_names_249 : lc_handle_names;
     if (!strcmp(key, "extend"))
         return lc_extend_names;
-    for (int i = 0; lc_lamp_fields[i].name; i++)
-        if (lc_lamp_fields[i].kind == LC_FIELD_ENUM && !strcmp(lc_lamp_fields[i].name, key))
-            return lc_lamp_fields[i].names;
+    for (int i = 0; lc_keys_lamp[i].name; i++)
+        if (lc_keys_lamp[i].kind == LC_KEY_ENUM && !strcmp(lc_keys_lamp[i].name, key))
+            return lc_keys_lamp[i].names;
     return NULL;
 }

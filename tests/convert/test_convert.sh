@@ -1,6 +1,7 @@
 #!/bin/sh
 # End-to-end tests of `lucerna convert` (cli.md, "lucerna convert"). LC_CLI is the binary,
-# LC_SOURCE_DIR the project. For every example scene and every ok-* scene of the fuzz corpus:
+# LC_SOURCE_DIR the project. For every example scene, every ok-* scene of the fuzz corpus and
+# every BI 2.79 reference case (tests/bi279, inline meshes exported from Blender):
 # (a) the converted file loads, (b) converting it again gives the same bytes (but for the
 # first comment line, which names the source), (c) YAML -> JSON -> YAML gives the same bytes,
 # (d) rendering the converted file gives the same float image as rendering the source, bit
@@ -43,12 +44,13 @@ mkdir -p "$T/conv"
 cd "$T" || exit 1
 
 # ---- every example and corpus scene ----
-for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-*; do
+for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-* "$SRC"/tests/bi279/cases/*/scene.yaml; do
     b=$(basename "$f")
+    [ "$b" = scene.yaml ] && b=$(basename "$(dirname "$f")").yaml # the BI 2.79 reference cases
     run convert "$f" -o "conv/$b.yaml"
     expect_rc 0 "convert $b"
     [ -s "conv/$b.yaml" ] && ok || bad "convert $b wrote nothing"
-    if head -n 1 "conv/$b.yaml" | grep -q "^# $b, converted by lucerna [0-9.]* convert\$"; then ok; else
+    if head -n 1 "conv/$b.yaml" | grep -q "^# $(basename "$f"), converted by lucerna [0-9.]* convert\$"; then ok; else
         bad "$b: the header comment is '$(head -n 1 "conv/$b.yaml")'"; fi
     if grep -q '^format: lucerna/1$' "conv/$b.yaml"; then ok; else bad "$b: no format line"; fi
     # Every section is written, in the documented order.
@@ -75,6 +77,35 @@ for f in "$SRC"/examples/*.yaml "$SRC"/tests/fuzz/corpus/scene/ok-*; do
     same_file "conv/$b.src.pfm" "conv/$b.json.pfm" "$b: the render of the JSON conversion is bit-identical"
     rm -f conv/*.pfm
 done
+
+# ---- .blend fixtures (tests/blend/data, once the .blend reader is in): a file that loads
+# converts and renders bit-identically, and its conversion converts to itself; a file that
+# does not load (a lamp type or a feature not built yet, a corrupt file) fails convert the
+# same way, exit 2, with nothing written ----
+BLENDS=0
+for f in "$SRC"/tests/blend/data/*.blend; do
+    [ -e "$f" ] || continue
+    BLENDS=$((BLENDS + 1))
+    b=$(basename "$f")
+    if "$CLI" info "$f" >/dev/null 2>&1; then
+        run convert "$f" -o "conv/$b.yaml"
+        expect_rc 0 "convert $b"
+        run convert "conv/$b.yaml" -o "conv/$b.again.yaml"
+        expect_rc 0 "convert the conversion of $b"
+        body "conv/$b.yaml" >"$T/body1"
+        body "conv/$b.again.yaml" >"$T/body2"
+        same_file "$T/body1" "$T/body2" "$b: converting the conversion is idempotent"
+        if render_pfm "$f" "conv/$b.src.pfm" && render_pfm "conv/$b.yaml" "conv/$b.out.pfm"; then ok; else
+            bad "$b: render failed: $(cat "$T/render_err")"; fi
+        same_file "conv/$b.src.pfm" "conv/$b.out.pfm" "$b: the render of the conversion is bit-identical"
+        rm -f conv/*.pfm
+    else
+        run convert "$f" -o "conv/$b.yaml"
+        expect_rc 2 "convert $b, which does not load"
+        [ ! -e "conv/$b.yaml" ] && ok || bad "convert $b wrote a file though it does not load"
+    fi
+done
+echo "convert: $BLENDS .blend fixtures"
 
 # ---- --set is applied before converting ----
 LAMPS=$SRC/examples/lamp-options.yaml
@@ -124,6 +155,7 @@ objects:
   - {name: "- [x]", type: MESH, material: "a \"quoted\" \\ name: #1\ttab", mesh: {primitive: CUBE}}
   - {name: "123", type: MESH, material: "true", location: [0, 0, 3], mesh: {primitive: PLANE}}
   - {name: "Lämpchen ✦", type: LAMP, location: [2, -3, 5]}
+  - {name: "c1 \x81 bom \ufeff nel \u0085 ls \u2028 nonchar \uffff", type: LAMP, location: [-2, -3, 5]}
 YAML
 run convert names.yaml -o names.out.yaml
 expect_rc 0 "convert odd names"
@@ -136,6 +168,10 @@ body names.back.yaml >"$T/body2"
 same_file "$T/body1" "$T/body2" "odd names survive YAML -> JSON -> YAML"
 run info names.out.yaml
 if grep -q 'Lämpchen ✦' "$T/out"; then ok; else bad "the UTF-8 lamp name is lost"; fi
+# The characters YAML must not hold raw are escaped (C1 controls, BOM, U+FFFF); U+2028 is
+# printable and stays raw.
+if grep -q 'name: "c1 \\u0081 bom \\ufeff nel \\u0085 ls '"$(printf '\342\200\250')"' nonchar \\uffff"' names.out.yaml; then ok; else
+    bad "escaped special characters: $(grep c1 names.out.yaml)"; fi
 render_pfm names.yaml src.pfm
 render_pfm names.out.yaml out.pfm
 same_file src.pfm out.pfm "odd names: the render of the conversion is bit-identical"
@@ -168,7 +204,7 @@ run convert no-such-scene.yaml -o out.yaml
 expect_rc 2 "convert a missing scene"
 run convert "$LAMPS" -o out.yaml --scene Scene.001
 expect_rc 2 "--scene with a YAML scene"
-err_has "expected a .blend file for --scene" "--scene with a YAML scene"
+err_has "--scene Scene.001: only a .blend file has scenes to choose from" "--scene with a YAML scene"
 if [ -z "$(ls -A .)" ]; then ok; else bad "bad input left files: $(ls -A .)"; fi
 
 # ---- unwritable output: exit 1, nothing left behind ----
