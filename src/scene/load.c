@@ -695,13 +695,6 @@ lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
 
 lc_status lc_scene_read_file(const char *path, char **out, size_t *out_size, lc_diag *diag)
 {
-    return lc_scene_load_named(path, NULL, sets, set_count, out, diag);
-}
-
-lc_status lc_scene_load_named(const char *path, const char *blend_scene,
-                              const char *const *sets, int set_count, lc_scene **out,
-                              lc_diag *diag)
-{
     *out = NULL;
     *out_size = 0;
     errno = 0;
@@ -758,6 +751,13 @@ lc_status lc_scene_load_named(const char *path, const char *blend_scene,
 
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag)
+{
+    return lc_scene_load_named(path, NULL, sets, set_count, out, diag);
+}
+
+lc_status lc_scene_load_named(const char *path, const char *blend_scene,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag)
 {
     *out = NULL;
     char *data = NULL;
