@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "scene/keys.h"
+#include "scene/lamp_schema.h"
 
 static bool compat_gated(lc_load_ctx *c, const lc_yaml_node *node, const char *path,
                          const char *const *names_249, const char *what)
@@ -119,4 +120,28 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
         *lamp = *l;
     free(l);
     return ok;
+}
+
+/* For the panel's schema (lamp_schema.h): the key names and enum names of lc_keys_lamp. */
+const char *const *lc_lamp_key_names(void)
+{
+    static const char *names[LC_KEYS_MAX + 1];
+    if (!names[0])
+        lc_key_names(lc_keys_lamp, ~0u, names);
+    return names;
+}
+
+const char *const *lc_lamp_enum_names(const char *key, lc_compat compat)
+{
+    bool old = compat == LC_COMPAT_249;
+    if (!strcmp(key, "falloff_type") && old)
+        return lc_falloff_names_249;
+    if (!strcmp(key, "handle_types"))
+        return old ? lc_handle_names_249 : lc_handle_names;
+    if (!strcmp(key, "extend"))
+        return lc_extend_names;
+    for (int i = 0; lc_keys_lamp[i].name; i++)
+        if (lc_keys_lamp[i].kind == LC_KEY_ENUM && !strcmp(lc_keys_lamp[i].name, key))
+            return lc_keys_lamp[i].names;
+    return NULL;
 }

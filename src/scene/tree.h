@@ -21,6 +21,12 @@ struct lc_yaml_node {
     char *text;       /* scalar text (NUL-terminated, escapes resolved) */
     size_t length;    /* bytes in text (may hold NULs from \0 escapes) */
     bool plain;       /* an unquoted scalar: may be a number, bool or null */
+    /* Byte span [start, end) of the node in its source text, for in-place edits (the panel's
+     * Save): a scalar's token (quotes included), a flow collection from its bracket through
+     * the closing one, a block collection from its first token to the end of its last
+     * descendant. Both 0 for nodes that were not parsed (created by lc_yaml_new). */
+    size_t start, end;
+    bool flow;        /* a collection written in flow style ({…} or […]) */
     /* sequence: items[0 … count-1]; mapping: keys items[2i], values items[2i+1] */
     lc_yaml_node **items;
     size_t count, capacity; /* count = items for a sequence, pairs for a mapping */
@@ -47,5 +53,14 @@ bool lc_yaml_map_append(lc_yaml_node *map, lc_yaml_node *key, lc_yaml_node *valu
 lc_yaml_node *lc_yaml_get(const lc_yaml_node *map, const char *key);
 /* A plain null (`~`, `null`, empty). */
 bool lc_yaml_is_null(const lc_yaml_node *node);
+
+/* A scene file's bytes, NUL-terminated (*size excludes the NUL), with the loader's messages
+ * ("cannot open the scene: …", at most 1 GiB). Defined in load.c. */
+lc_status lc_scene_read_file(const char *path, char **data, size_t *size, lc_diag *diag);
+
+struct fy_diag;
+/* A libfyaml diagnostic object that prints nothing and collects errors (free with
+ * fy_diag_unref after turning collection off); NULL if out of memory. */
+struct fy_diag *lc_yaml_quiet_diag(void);
 
 #endif

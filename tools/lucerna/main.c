@@ -14,6 +14,7 @@ static const char usage[] =
     "  falloff   print a lamp's distance falloff\n"
     "  convert   write a scene as a complete Lucerna scene file (YAML or JSON)\n"
     "  merge     assemble the tiles of 'render --tile' into one image\n"
+    "  panel     serve a local web page to light a scene live\n"
     "\n"
     "  lucerna --version       print the version\n"
     "  lucerna --help          this text\n"
@@ -44,6 +45,8 @@ int main(int argc, char **argv)
         return lc_cli_merge(argc - 1, argv + 1);
     if (!strcmp(cmd, "convert"))
         return lc_cli_convert(argc - 1, argv + 1);
-    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff, convert or merge\n%s", cmd, usage);
+    if (!strcmp(cmd, "panel"))
+        return lc_cli_panel(argc - 1, argv + 1);
+    fprintf(stderr, "lucerna: error: unknown command \"%s\"; expected render, info, falloff, convert, merge or panel\n%s", cmd, usage);
     return 2;
 }
