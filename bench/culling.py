@@ -100,6 +100,8 @@ def run_culling(args, ctx):
                        capture_output=True)
         for sh, light in (("c16", 1), ("a16", 2)):
             for osa in OSA:
+                if args.quick and osa == "osa8":  # POV's 9-sample AA is the slowest part by far
+                    continue
                 img = os.path.join(args.out, "cull-pov-%s-%s.ppm" % (sh, osa))
                 cmd = [povray, "+I" + ctx["POV_SCENE"], "+O" + img, "+W640", "+H360", "-D", "-V", "+FP16",
                        "File_Gamma=1.0", "+WT2", "+L" + incdir, "Declare=LIGHT=%d" % light] + ctx["POV_AA"][osa]
