@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The shadow-culling part of the benchmark (docs/performance.md § Shadow culling), run by
 `python3 bench/run.py --culling`: in one run, side by side,
 
