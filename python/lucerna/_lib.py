@@ -65,7 +65,8 @@ PROGRESS_FN = CFUNCTYPE(None, c_void_p, c_int, c_int)
 class RenderOptions(Structure):
     _fields_ = [("threads", c_int), ("use_region", c_bool), ("region", c_int * 4),
                 ("progress", PROGRESS_FN), ("progress_ctx", c_void_p),
-                ("cancel", POINTER(c_int)), ("keep_partial", c_bool)]
+                ("cancel", POINTER(c_int)), ("keep_partial", c_bool),
+                ("shadow_culling", c_int)]
 
 
 class RenderStats(Structure):
@@ -74,7 +75,10 @@ class RenderStats(Structure):
                 ("lamp_count", c_int), ("lamp_names", POINTER(c_char_p)),
                 ("lamp_shadow_rays", POINTER(c_uint64)), ("threads", c_int),
                 ("seconds_build", c_double), ("seconds_render", c_double),
-                ("triangles", c_uint64)]
+                ("triangles", c_uint64),
+                ("shadow_calls", c_uint64), ("shadow_calls_culled_lit", c_uint64),
+                ("shadow_calls_culled_occluded", c_uint64), ("shadow_calls_unused", c_uint64),
+                ("shadow_culling", c_int), ("shadow_cull_bytes", c_uint64)]
 
 
 class ObjectInfo(Structure):
