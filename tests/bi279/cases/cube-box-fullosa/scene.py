@@ -1,0 +1,3 @@
+import common
+common.frame(filt='BOX')
+common.material().use_full_oversampling = True

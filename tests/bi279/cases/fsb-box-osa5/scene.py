@@ -1,0 +1,3 @@
+import common
+common.frame(filt='BOX', osa=5)
+common.floor_sphere_box()

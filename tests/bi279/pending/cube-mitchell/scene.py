@@ -1,0 +1,2 @@
+import common
+common.frame()

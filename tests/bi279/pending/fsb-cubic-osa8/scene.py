@@ -1,0 +1,3 @@
+import common
+common.frame(filt='CUBIC', osa=8)
+common.floor_sphere_box()

@@ -1,0 +1,3 @@
+import common
+common.frame(filt='GAUSSIAN', osa=8)
+common.floor_sphere_box()
