@@ -60,15 +60,33 @@ typedef struct lc_curve {
     float ext_in[2], ext_out[2];             /* unit extrapolation directions */
 } lc_curve;
 
-typedef enum lc_shadow_method { LC_SHADOW_NONE = 0, LC_SHADOW_RAY = 1 } lc_shadow_method;
+/* BUFFER_SHADOW (LA_SHAD_BUF) is accepted for spots and rendered without the buffer: Lucerna
+ * has ray shadows only (a warning says so). */
+typedef enum lc_shadow_method {
+    LC_SHADOW_NONE = 0,
+    LC_SHADOW_RAY = 1,
+    LC_SHADOW_BUFFER = 2
+} lc_shadow_method;
 
-/* Point lamps only offer the two QMC methods (BI forces CONSTANT to HALTON). */
+/* Point, spot and sun lamps only offer the two QMC methods (BI forces CONSTANT to HALTON);
+ * area lamps also have Constant Jittered. */
 typedef enum lc_shadow_sampling {
+    LC_SHADOW_CONSTANT_JITTERED = 0, /* LA_SAMP_CONSTANT, area lamps only */
     LC_SHADOW_ADAPTIVE_QMC = 1, /* Halton, LA_SAMP_HALTON */
     LC_SHADOW_CONSTANT_QMC = 2  /* Hammersley, LA_SAMP_HAMMERSLEY */
 } lc_shadow_sampling;
 
-typedef enum lc_lamp_type { LC_LAMP_POINT = 0 } lc_lamp_type;
+/* Values are Blender's DNA `type` (LA_LOCAL, LA_SUN, LA_SPOT, LA_HEMI, LA_AREA). */
+typedef enum lc_lamp_type {
+    LC_LAMP_POINT = 0,
+    LC_LAMP_SUN = 1,
+    LC_LAMP_SPOT = 2,
+    LC_LAMP_HEMI = 3,
+    LC_LAMP_AREA = 4
+} lc_lamp_type;
+
+/* DNA area_shape; CUBE and BOX are unreachable from BI's UI and RNA. */
+typedef enum lc_area_shape { LC_AREA_SQUARE = 0, LC_AREA_RECTANGLE = 1 } lc_area_shape;
 
 /* A lamp as a scene describes it (scene-format.md §7). */
 typedef struct lc_lamp {
@@ -88,12 +106,26 @@ typedef struct lc_lamp {
     bool use_specular;                     /* false = No Specular */
     lc_shadow_method shadow_method;
     lc_shadow_sampling shadow_ray_sample_method;
-    int shadow_ray_samples;                /* 1 … 16; samples² rays */
-    float shadow_soft_size;                /* disc diameter */
+    int shadow_ray_samples;                /* 1 … 16; samples² rays (area: shadow_ray_samples_x) */
+    float shadow_soft_size;                /* point: disc diameter; spot, sun: square side;
+                                            * area: `size` (the same DNA field, area_size) */
     float shadow_adaptive_threshold;
     bool use_only_shadow;
     bool use_shadow_layer;
     float shadow_color[3];
+    /* SPOT (scene-format.md §7.2) */
+    float spot_size;                       /* full cone angle, radians, 1° … 180° */
+    float spot_blend;                      /* 0 … 1, a fraction of the cosine range */
+    bool use_square;
+    bool use_halo;                         /* accepted, not rendered (warning) */
+    float halo_intensity;
+    int halo_step;
+    /* AREA (scene-format.md §7.4) */
+    lc_area_shape shape;
+    float size_y;                          /* area_sizey, RECTANGLE only */
+    float gamma;                           /* k: E is raised to this power */
+    int shadow_ray_samples_y;              /* ray_sampy, RECTANGLE only */
+    bool use_umbra, use_dither, use_jitter; /* Constant Jittered only (ray_samp_type 2, 4, 8) */
 } lc_lamp;
 
 /* The default curve of a new lamp: points (0, 1) and (1, 0), AUTO handles, extrapolated,
@@ -111,6 +143,28 @@ float lc_curve_evaluate(const lc_curve *curve, lc_compat compat, float x);
 
 /* A new point lamp of that release (2.49 add_lamp, 2.79 BKE_lamp_init); curve built. */
 void lc_lamp_init(lc_lamp *lamp, lc_compat compat);
+
+/* The lamp type's name as the scene format spells it ("POINT", "SUN", …). */
+const char *lc_lamp_type_name(lc_lamp_type type);
+
+/* The cone factor of a spot lamp (lamp_get_visibility), given c: the cosine of the angle
+ * between the lamp→point direction and the spot axis (a square spot: the cosine of the larger
+ * per-axis angle, lc_lamp_spot_square_cosine). 0 when c <= cos(spot_size/2) (strict), else
+ * c, times the smoothstep 3u² − 2u³ of u = (c − spotsi)/spotbl in the blend zone. The ≤ 0.001
+ * cut-off is not applied here (it applies to the product with the falloff). */
+float lc_lamp_spot_cone(const lc_lamp *lamp, lc_compat compat, float c);
+
+/* spotsi = cos(spot_size/2) (with use_halo the angle is clamped to 170° first) and
+ * spotbl = (1 − spotsi)·spot_blend, as add_render_lamp computes them per compat. */
+void lc_lamp_spot_constants(const lc_lamp *lamp, lc_compat compat, float *spotsi, float *spotbl);
+
+/* A square spot's c from the lamp→point direction in lamp-local axes (q, the spot axis is
+ * −Z): 0 unless q.z < 0, else 1/sqrt(1 + x²), x = max(|q.x/q.z|, |q.y/q.z|). */
+float lc_lamp_spot_square_cosine(float qx, float qy, float qz);
+
+/* The sample count S of an area lamp (ray_totsamp): samples² (SQUARE) or
+ * samples · samples_y (RECTANGLE); samples² for the other types. */
+int lc_lamp_total_samples(const lc_lamp *lamp);
 
 /* The distance factor `visifac` of lamp_get_visibility at distance r ≥ 0 from the lamp:
  * the falloff, then the Sphere clip, then the ≤ 0.001 cut-off to 0. The curve must have

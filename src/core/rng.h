@@ -24,6 +24,8 @@ typedef enum lc_rng_dimension {
     LC_RNG_DIM_HALTON_START_U = 2,  /* Adaptive QMC: Halton start, base 2 */
     LC_RNG_DIM_HALTON_START_V = 3,  /* Adaptive QMC: Halton start, base 3 */
     LC_RNG_DIM_DITHER = 4,          /* output dither noise, one number per pixel */
+    LC_RNG_DIM_AREA_NOISE_U = 5,    /* area Constant Jittered "Noise": table shift x, per pixel */
+    LC_RNG_DIM_AREA_NOISE_V = 6,    /* … and y */
     LC_RNG_DIM_COUNT
 } lc_rng_dimension;
 

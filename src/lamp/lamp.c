@@ -29,6 +29,79 @@ void lc_lamp_init(lc_lamp *lamp, lc_compat compat)
     lamp->shadow_ray_samples = 1;
     lamp->shadow_soft_size = compat == LC_COMPAT_279 ? 0.1f : 1.0f;
     lamp->shadow_adaptive_threshold = 0.001f;
+    /* The fields of the other types, from the same datablock init (bi-lamp-types.md §2.6,
+     * §5.5): spotsize 45° (2.49 stores degrees, 2.79 radians: the same angle), blend 0.15,
+     * haint 1, area_sizey = area_size, ray_sampy 1, k 1, no Umbra/Dither/Noise. */
+    lamp->spot_size = (float)(45.0 * 3.14159265358979323846 / 180.0);
+    lamp->spot_blend = 0.15f;
+    lamp->halo_intensity = 1.0f;
+    lamp->shape = LC_AREA_SQUARE;
+    lamp->size_y = lamp->shadow_soft_size;
+    lamp->gamma = 1.0f;
+    lamp->shadow_ray_samples_y = 1;
+}
+
+const char *lc_lamp_type_name(lc_lamp_type type)
+{
+    switch (type) {
+    case LC_LAMP_POINT: return "POINT";
+    case LC_LAMP_SUN: return "SUN";
+    case LC_LAMP_SPOT: return "SPOT";
+    case LC_LAMP_HEMI: return "HEMI";
+    case LC_LAMP_AREA: return "AREA";
+    }
+    return "?";
+}
+
+void lc_lamp_spot_constants(const lc_lamp *lamp, lc_compat compat, float *spotsi, float *spotbl)
+{
+    const double pi = 3.14159265358979323846;
+    float si;
+    if (compat == LC_COMPAT_249) {
+        /* 2.49 keeps degrees: spotsi = cos(π·spotsize/360) in double, stored as float. */
+        float deg = (float)(lamp->spot_size * 180.0 / pi);
+        if (lamp->use_halo && deg > 170.0f)
+            deg = 170.0f;
+        si = (float)cos(pi * (double)deg / 360.0);
+    } else {
+        float rad = lamp->spot_size;
+        if (lamp->use_halo && rad > (float)(170.0 * pi / 180.0))
+            rad = (float)(170.0 * pi / 180.0);
+        si = cosf(rad * 0.5f);
+    }
+    *spotsi = si;
+    *spotbl = (1.0f - si) * lamp->spot_blend;
+}
+
+float lc_lamp_spot_cone(const lc_lamp *lamp, lc_compat compat, float c)
+{
+    float spotsi, spotbl;
+    lc_lamp_spot_constants(lamp, compat, &spotsi, &spotbl);
+    if (!(c > spotsi)) /* c <= spotsi is dark (strict test) */
+        return 0.0f;
+    float t = c - spotsi;
+    if (spotbl != 0.0f && t < spotbl) {
+        float u = t / spotbl;
+        c *= 3.0f * u * u - 2.0f * u * u * u;
+    }
+    return c;
+}
+
+float lc_lamp_spot_square_cosine(float qx, float qy, float qz)
+{
+    if (!(qz < 0.0f))
+        return 0.0f;
+    float ax = fabsf(qx / qz), ay = fabsf(qy / qz);
+    float x = ax > ay ? ax : ay;
+    return 1.0f / sqrtf(1.0f + x * x);
+}
+
+int lc_lamp_total_samples(const lc_lamp *lamp)
+{
+    int s = lamp->shadow_ray_samples;
+    if (lamp->type == LC_LAMP_AREA && lamp->shape == LC_AREA_RECTANGLE)
+        return s * lamp->shadow_ray_samples_y;
+    return s * s;
 }
 
 float lc_lamp_signed_energy(const lc_lamp *lamp)

@@ -49,10 +49,21 @@ static uint32_t lc_shadow_osa(const lc_shadow_query *q)
     return q->osa > 16 ? 16 : q->osa;
 }
 
+/* tot of ray_shadow_qmc: samples², or the rectangle's total_samples. */
+static uint32_t lc_shadow_total(const lc_shadow_query *q)
+{
+    if (q->rect) {
+        uint32_t t = q->total_samples;
+        const uint32_t cap = LC_SHADOW_MAX_SAMPLES * LC_SHADOW_MAX_SAMPLES;
+        return t < 1 ? 1 : t > cap ? cap : t;
+    }
+    uint32_t s = lc_shadow_samples(q->lamp);
+    return s * s;
+}
+
 uint32_t lc_shadow_max_samples(const lc_shadow_query *query)
 {
-    uint32_t s = lc_shadow_samples(query->lamp);
-    uint32_t tot = s * s, osa = lc_shadow_osa(query);
+    uint32_t tot = lc_shadow_total(query), osa = lc_shadow_osa(query);
     bool do_soft = tot >= 2;
     if (query->face_full_osa && osa > 0) return do_soft ? tot / osa + 1 : 1;
     return do_soft ? tot : (osa > 4 ? osa : 5);
@@ -123,7 +134,7 @@ static void lc_shadow_origins_init(lc_shadow_gen *g)
     uint32_t oc = q->origin_count;
     for (uint32_t o = 0; o < oc; o++) {
         lc_vec3 s = q->origins[o], ru = lc_v3(0, 0, 0), rv = lc_v3(0, 0, 0);
-        if (g->disc) lc_shadow_basis(q, s, &ru, &rv);
+        if (g->disc && !q->rect) lc_shadow_basis(q, s, &ru, &rv);
         for (uint32_t m = o; m < oc + LC_SHADOW_BATCH - 1; m += oc) {
             g->sx[m] = s.x, g->sy[m] = s.y, g->sz[m] = s.z;
             g->ux[m] = ru.x, g->uy[m] = ru.y, g->uz[m] = ru.z;
@@ -150,6 +161,20 @@ static void lc_shadow_ends(lc_shadow_gen *g, uint32_t j, uint32_t n, lc_ray_batc
     }
     if (!g->disc) {
         for (uint32_t l = 0; l < n; l++) ex[l] = lamp.x, ey[l] = lamp.y, ez[l] = lamp.z;
+        return;
+    }
+    if (q->rect) {
+        /* QMC_sampleRect, then M·s added to the lamp position (ray_shadow_qmc's area branch,
+         * taken by spot, sun and area lamps). */
+        lc_vec3 X = q->rect_x, Y = q->rect_y;
+        for (uint32_t l = 0; l < n; l++) {
+            lc_qmc_point s = g->halton ? lc_qmc_halton_next(&g->halton_state)
+                                       : lc_qmc_hammersley_sample(j + l, g->max, g->offset);
+            float su = (float)(s.u - 0.5) * q->size_x, sv = (float)(s.v - 0.5) * q->size_y;
+            ex[l] = lamp.x + (X.x * su + Y.x * sv);
+            ey[l] = lamp.y + (X.y * su + Y.y * sv);
+            ez[l] = lamp.z + (X.z * su + Y.z * sv);
+        }
         return;
     }
     float dx[LC_SHADOW_BATCH], dy[LC_SHADOW_BATCH];
@@ -243,18 +268,22 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
         return 1.0f;
 
     const lc_lamp *lamp = query->lamp;
-    uint32_t samples = lc_shadow_samples(lamp);
-    bool do_soft = samples * samples >= 2;
+    bool do_soft = lc_shadow_total(query) >= 2;
 
     lc_shadow_gen g;
     g.q = query;
     g.max = lc_shadow_max_samples(query);
     g.soft_size = lamp->shadow_soft_size;
-    g.disc = do_soft && g.soft_size != 0.0f;
+    /* "disc": the rays end on the soft source (the point lamp's disc or the rectangle). */
+    g.disc = do_soft && (query->rect ? (query->size_x != 0.0f || query->size_y != 0.0f)
+                                     : g.soft_size != 0.0f);
     g.halton = lamp->shadow_ray_sample_method != LC_SHADOW_CONSTANT_QMC;
     g.traced = 0;
     lc_shadow_origins_init(&g);
-    if (g.disc) {
+    if (g.disc && query->rect) {
+        if (g.halton) lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
+        else g.offset = lc_qmc_hammersley_offset(&query->key);
+    } else if (g.disc) {
         if (g.halton) {
             lc_qmc_halton_init(&g.halton_state, lc_qmc_halton_start(&query->key));
         } else {

@@ -58,6 +58,15 @@ typedef struct lc_shadow_query {
     bool face_full_osa;      /* the face is shaded with Full OSA (R_FULL_OSA) */
     uint32_t osa;            /* OSA samples per pixel, 0 = OSA off */
     lc_rng_key key;          /* (seed, pixel, shading sample, lamp) of this call */
+    /* Spot, sun and area lamps (bi-lamp-types.md §2.4): the soft source is the rectangle
+     * lamp_position + M·((s0 − ½)·size_x, (s1 − ½)·size_y, 0) of QMC sample (s0, s1), M's
+     * columns rect_x = M·(1,0,0), rect_y = M·(0,1,0) (with the lamp's scale); the sample
+     * count is total_samples (samples² or samples·samples_y) instead of samples². Zero
+     * (rect false) keeps the point lamp's disc. */
+    bool rect;
+    lc_vec3 rect_x, rect_y;
+    float size_x, size_y;
+    uint32_t total_samples;  /* with rect: 1 … LC_SHADOW_MAX_SAMPLES² */
 } lc_shadow_query;
 
 typedef struct lc_shadow_stats {
@@ -69,7 +78,7 @@ typedef struct lc_shadow_stats {
 } lc_shadow_stats;
 
 /* The ray count `max_samples` of ray_shadow_qmc for this query:
- * do_soft = samples² ≥ 2; with Full OSA (face_full_osa and osa > 0):
+ * do_soft = tot ≥ 2, tot = samples² (rect: total_samples); with Full OSA (face_full_osa and osa > 0):
  * do_soft ? samples²/osa + 1 : 1; otherwise do_soft ? samples² : (osa > 4 ? osa : 5).
  * samples is clamped to 1 … LC_SHADOW_MAX_SAMPLES. Pure. */
 uint32_t lc_shadow_max_samples(const lc_shadow_query *query);
@@ -89,5 +98,31 @@ uint32_t lc_shadow_max_samples(const lc_shadow_query *query);
  * Thread-safe as described at the top. */
 float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_fn occluded,
                                void *ctx, lc_shadow_stats *stats);
+
+/* One Constant Jittered call of an area lamp (ray_shadow_jitter, bi-lamp-types.md §5.3). */
+typedef struct lc_jitter_query {
+    lc_vec3 lamp_position;     /* lar->co */
+    lc_vec3 origin;            /* shi->co: every ray starts here (no OSA origin spreading) */
+    lc_vec3 rect_x, rect_y;    /* M·(1,0,0), M·(0,1,0) */
+    const float (*table)[2];   /* the call's jitter table (lc_area_shadow_table), S entries */
+    uint32_t samples;          /* S, 1 … LC_SHADOW_MAX_SAMPLES² */
+    uint32_t osa;              /* OSA samples per pixel, 0 = off */
+    uint32_t mask;             /* shi->mask: the OSA samples this shading sample covers */
+    bool umbra;                /* use_umbra: sqrt of the light fraction */
+} lc_jitter_query;
+
+/* The light fraction of a Constant Jittered area shadow. S < 2: one ray to the lamp centre,
+ * 0 or 1. S ≥ 2: with OSA, sample s is tied to OSA sub-sample s mod osa and traced only when
+ * that bit of the mask is set (after BI's fix-ups mask |= mask>>4 | mask>>8 for S = 4 and
+ * mask |= mask>>9 for S = 9); the ray goes from the origin to lamp + M·(J[s].x, J[s].y, 0);
+ * the result is 1 − blocked/traced, or its sqrt with umbra. When no ray is traced BI divides
+ * 0 by 0 (NaN): Lucerna returns 1 (lit) and sets *undefined (may be NULL). The rays go through
+ * `occluded` in batches of up to 16. `stats` as lc_shadow_light_fraction's. */
+float lc_shadow_jitter_fraction(const lc_jitter_query *query, lc_shadow_occluded_fn occluded,
+                                void *ctx, lc_shadow_stats *stats, bool *undefined);
+
+/* Whether a Constant Jittered lamp with S samples can trace no ray for some single covered
+ * OSA sub-sample (BI's 0/0 case) with `osa` samples per pixel (0 = off: never). */
+bool lc_shadow_jitter_can_be_undefined(uint32_t samples, uint32_t osa);
 
 #endif

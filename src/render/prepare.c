@@ -12,6 +12,7 @@
 #include "geom/import.h"
 #include "geom/primitive.h"
 #include "geom/transform.h"
+#include "lamp/area.h"
 #include "lucerna/render.h"
 
 lc_status lc_render_object_matrix(const float location[3], const float rotation_euler[3],
@@ -167,6 +168,7 @@ void lc_render_state_free(lc_render_state *state)
     free(state->meshes);
     free(state->lamps);
     free(state->lamp_names);
+    free(state->areas);
     memset(state, 0, sizeof *state);
 }
 
@@ -223,6 +225,70 @@ static lc_status check_memory(const lc_scene *scene, uint64_t extra_faces, uint6
     return LC_OK;
 }
 
+/* The sun's maxdist (bi-lamp-types.md §3.3): the diagonal of the camera-space bounding box
+ * of every traced face. 2.79 (R.maxdist): the box itself (its ±0.01 cancel); 2.49
+ * (RE_ray_tree_max_size): the octree box, 0.01 larger on every side. 0 without faces. */
+static float scene_maxdist(const lc_render_state *state, lc_compat compat)
+{
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    bool any = false;
+    for (int i = 0; i < state->mesh_count; i++) {
+        const lc_mesh *m = &state->meshes[i].mesh;
+        if (m->face_count == 0)
+            continue;
+        for (uint32_t v = 0; v < m->vertex_count; v++) {
+            lc_vec3 p = lc_v3(m->positions[3 * (size_t)v], m->positions[3 * (size_t)v + 1],
+                              m->positions[3 * (size_t)v + 2]);
+            p = lc_mat4_point(&state->camera.camera_from_world, p);
+            for (int k = 0; k < 3; k++) {
+                float x = lc_v3_get(p, k);
+                lo[k] = x < lo[k] ? x : lo[k];
+                hi[k] = x > hi[k] ? x : hi[k];
+            }
+            any = true;
+        }
+    }
+    if (!any)
+        return 0.0f;
+    float grow = compat == LC_COMPAT_249 ? 0.02f : 0.0f, d2 = 0.0f;
+    for (int k = 0; k < 3; k++) {
+        float e = hi[k] - lo[k] + grow;
+        d2 += e * e;
+    }
+    return sqrtf(d2);
+}
+
+/* Sun ray length and the area lamps' tables, after the meshes exist. */
+static lc_status prepare_lamp_types(lc_render_state *state, const lc_scene *scene, lc_diag *diag)
+{
+    int areas = 0;
+    for (int i = 0; i < state->lamp_count; i++)
+        areas += state->lamps[i].lamp->type == LC_LAMP_AREA;
+    state->maxdist = scene_maxdist(state, scene->compat);
+    if (areas) {
+        state->areas = calloc((size_t)areas, sizeof *state->areas);
+        if (!state->areas) {
+            lc_render_state_free(state);
+            return lc_diag_set(diag, LC_ERROR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        }
+    }
+    int a = 0;
+    for (int i = 0; i < state->lamp_count; i++) {
+        lc_shade_lamp *sl = &state->lamps[i];
+        sl->maxdist = state->maxdist;
+        if (sl->lamp->type != LC_LAMP_AREA)
+            continue;
+        lc_mat4 m = lc_mat4_identity();
+        m.m[0][0] = sl->axis_x.x, m.m[0][1] = sl->axis_x.y, m.m[0][2] = sl->axis_x.z;
+        m.m[1][0] = sl->axis_y.x, m.m[1][1] = sl->axis_y.y, m.m[1][2] = sl->axis_y.z;
+        m.m[2][0] = -sl->axis.x, m.m[2][1] = -sl->axis.y, m.m[2][2] = -sl->axis.z;
+        m.m[3][0] = sl->position.x, m.m[3][1] = sl->position.y, m.m[3][2] = sl->position.z;
+        lc_area_init(&state->areas[a], sl->lamp, &m);
+        sl->area = &state->areas[a++];
+    }
+    return LC_OK;
+}
+
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag)
 {
     memset(state, 0, sizeof *state);
@@ -264,7 +330,16 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
             continue;
         if (obj->type == LC_OBJECT_LAMP) {
             lc_vec3 pos = lc_v3(obj->location[0], obj->location[1], obj->location[2]);
-            lc_shade_lamp_prepare(&state->lamps[state->lamp_count], &obj->lamp, pos, obj->layers & 0xFFFFFFu);
+            lc_shade_lamp *sl = &state->lamps[state->lamp_count];
+            lc_shade_lamp_prepare(sl, &obj->lamp, pos, obj->layers & 0xFFFFFFu);
+            lc_mat4 m;
+            st = lc_render_object_matrix(obj->location, obj->rotation_euler, obj->scale,
+                                         obj->has_look_at, obj->look_at, &m, diag);
+            if (st != LC_OK) {
+                lc_render_state_free(state);
+                return st;
+            }
+            lc_shade_lamp_orient(sl, &m);
             state->lamp_names[state->lamp_count++] = obj->name;
             continue;
         }
@@ -304,5 +379,5 @@ lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, l
         lc_render_state_free(state);
         return st;
     }
-    return LC_OK;
+    return prepare_lamp_types(state, scene, diag);
 }

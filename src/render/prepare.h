@@ -41,6 +41,8 @@ typedef struct lc_render_state {
     int lamp_count;
     lc_shade_lamp *lamps;
     const char **lamp_names;
+    struct lc_area *areas;          /* one per AREA lamp (lamps[i].area points here) */
+    float maxdist;                  /* the sun's ray length: the scene-box diagonal */
     uint64_t triangles;
     lc_shadow_ray_hook shadow_ray_hook; /* NULL in lc_render */
     void *shadow_ray_hook_ctx;

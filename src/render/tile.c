@@ -11,6 +11,7 @@
 
 #include "core/diag.h"
 #include "core/rng.h"
+#include "lamp/area.h"
 #include "lamp/shadow.h"
 
 lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count)
@@ -159,10 +160,22 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     const shade_ctx *c = vctx;
     const lc_render_state *state = c->state;
     const lc_material *mat = state->meshes[c->group->hit.mesh].material;
+    const lc_lamp *lp = lamp->lamp;
     lc_shadow_query q;
     memset(&q, 0, sizeof q);
     q.lamp_position = lamp->position;
-    q.lamp = lamp->lamp;
+    q.lamp = lp;
+    if (lp->type != LC_LAMP_POINT) {
+        /* Spot, sun and area: the rectangle source in the lamp plane (bi-lamp-types.md §2.4). */
+        q.rect = true;
+        q.rect_x = lamp->axis_x, q.rect_y = lamp->axis_y;
+        q.size_x = lp->shadow_soft_size;
+        q.size_y = lp->type == LC_LAMP_AREA && lp->shape == LC_AREA_RECTANGLE ? lp->size_y : lp->shadow_soft_size;
+        q.total_samples = (uint32_t)lc_lamp_total_samples(lp);
+        /* The sun's "position" is up-sun of the shading point at maxdist. */
+        if (lp->type == LC_LAMP_SUN)
+            q.lamp_position = lc_v3_sub(in->position, lc_v3_scale(lamp->axis, lamp->maxdist));
+    }
     q.compat = in->compat;
     q.face_full_osa = mat->use_full_oversampling;
     q.osa = state->use_osa ? (uint32_t)state->osa.count : 0;
@@ -197,7 +210,23 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     /* isec.lay: the lamp's layers with Layer or "This Layer Only" shadows, else all. */
     o.layer_mask = (lamp->lamp->use_own_layer || lamp->lamp->use_shadow_layer) ? lamp->layers : 0xFFFFFFFFu;
     lc_shadow_stats st;
-    float f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    float f;
+    if (lp->type == LC_LAMP_AREA && lp->shadow_ray_sample_method == LC_SHADOW_CONSTANT_JITTERED && lamp->area) {
+        lc_jitter_query jq;
+        jq.lamp_position = lamp->position;
+        jq.origin = in->position;
+        jq.rect_x = lamp->axis_x, jq.rect_y = lamp->axis_y;
+        jq.samples = (uint32_t)lamp->area->samples;
+        jq.osa = q.osa;
+        jq.mask = c->mask;
+        jq.umbra = lp->use_umbra;
+        float scratch[LC_AREA_MAX_SAMPLES][2];
+        lc_rng_key nk = lc_rng_key_make(state->scene->render.seed, pixel, 0, (uint32_t)lamp_index);
+        jq.table = lc_area_shadow_table(lamp->area, lp, c->sx, c->sy, &nk, scratch);
+        f = lc_shadow_jitter_fraction(&jq, occluded, &o, &st, NULL);
+    } else {
+        f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    }
     if (c->owned) {
         c->counts->shadow_rays += st.rays;
         c->counts->lamp_shadow_rays[lamp_index] += st.rays;

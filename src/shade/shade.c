@@ -4,15 +4,90 @@
 
 #include <string.h>
 
+#include "lamp/area.h"
 #include "shade/shaders.h"
 
 void lc_shade_lamp_prepare(lc_shade_lamp *lamp, const lc_lamp *source, lc_vec3 position,
                            uint32_t layers)
 {
+    memset(lamp, 0, sizeof *lamp);
     lamp->position = position;
     lamp->lamp = source;
     lc_lamp_shading_color(source, lamp->color);
     lamp->layers = layers;
+    lc_mat4 m = lc_mat4_identity();
+    m.m[3][0] = position.x, m.m[3][1] = position.y, m.m[3][2] = position.z;
+    lc_shade_lamp_orient(lamp, &m);
+}
+
+void lc_shade_lamp_orient(lc_shade_lamp *lamp, const lc_mat4 *w)
+{
+    const float (*m)[4] = w->m;
+    lamp->axis_x = lc_v3(m[0][0], m[0][1], m[0][2]);
+    lamp->axis_y = lc_v3(m[1][0], m[1][1], m[1][2]);
+    lc_vec3 z = lc_v3(m[2][0], m[2][1], m[2][2]);
+    lamp->axis = lc_v3_neg(lc_v3_normalize(z));
+    /* imat = M⁻¹ (adjugate / determinant), then each column normalised (add_render_lamp's
+     * spot branch). a[r][c] = M's row r, column c. */
+    float a[3][3];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            a[r][c] = m[c][r];
+    float inv[3][3];
+    inv[0][0] = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+    inv[0][1] = a[0][2] * a[2][1] - a[0][1] * a[2][2];
+    inv[0][2] = a[0][1] * a[1][2] - a[0][2] * a[1][1];
+    inv[1][0] = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+    inv[1][1] = a[0][0] * a[2][2] - a[0][2] * a[2][0];
+    inv[1][2] = a[0][2] * a[1][0] - a[0][0] * a[1][2];
+    inv[2][0] = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+    inv[2][1] = a[0][1] * a[2][0] - a[0][0] * a[2][1];
+    inv[2][2] = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    float det = a[0][0] * inv[0][0] + a[0][1] * inv[1][0] + a[0][2] * inv[2][0];
+    for (int c = 0; c < 3; c++) {
+        float len = 0.0f;
+        for (int r = 0; r < 3; r++) {
+            inv[r][c] = det != 0.0f ? inv[r][c] / det : 0.0f;
+            len += inv[r][c] * inv[r][c];
+        }
+        len = sqrtf(len);
+        for (int r = 0; r < 3; r++)
+            lamp->imat[r][c] = len > 0.0f ? inv[r][c] / len : 0.0f;
+    }
+}
+
+float lc_shade_lamp_visibility(const lc_shade_lamp *sl, lc_compat compat, lc_vec3 p,
+                               lc_vec3 *to_lamp)
+{
+    const lc_lamp *lamp = sl->lamp;
+    if (lamp->type == LC_LAMP_SUN || lamp->type == LC_LAMP_HEMI) {
+        *to_lamp = lc_v3_neg(sl->axis);
+        return 1.0f; /* no falloff, no Sphere, no cut-off */
+    }
+    lc_vec3 d = lc_v3_sub(sl->position, p);
+    *to_lamp = lc_v3_normalize(d);
+    if (lamp->type == LC_LAMP_AREA)
+        return 1.0f; /* the distance behaviour is all in the form factor */
+    float visifac = lc_lamp_visibility(lamp, compat, lc_v3_length(d));
+    if (lamp->type != LC_LAMP_SPOT || visifac == 0.0f)
+        return visifac;
+    lc_vec3 lv = lc_v3_neg(*to_lamp); /* lamp → point */
+    float c;
+    if (lamp->use_square) {
+        if (lc_v3_dot(lv, sl->axis) > 0.0f) {
+            const float (*im)[3] = sl->imat;
+            float qx = im[0][0] * lv.x + im[0][1] * lv.y + im[0][2] * lv.z;
+            float qy = im[1][0] * lv.x + im[1][1] * lv.y + im[1][2] * lv.z;
+            float qz = im[2][0] * lv.x + im[2][1] * lv.y + im[2][2] * lv.z;
+            c = lc_lamp_spot_square_cosine(qx, qy, qz);
+        } else {
+            c = 0.0f;
+        }
+    } else {
+        c = lc_v3_dot(lv, sl->axis);
+    }
+    visifac *= lc_lamp_spot_cone(lamp, compat, c);
+    return visifac <= 0.001f ? 0.0f : visifac;
 }
 
 /* add_render_lamp clears LA_SHAD_RAY when scene raytracing is off. */
@@ -78,24 +153,49 @@ static void shade_one_light(const lc_shade_input *in, const lc_shade_lamp *sl, i
     if (lacol[0] + lacol[1] + lacol[2] == 0.0f)
         return;
 
-    lc_vec3 to_lamp = lc_v3_sub(sl->position, in->position);
-    float visifac = lc_lamp_visibility(lamp, in->compat, lc_v3_length(to_lamp));
-    if (visifac == 0.0f) /* includes the ≤ 0.001 cut-off: no light, no shadow ray */
+    lc_vec3 n = in->normal, v = in->to_eye, l;
+    float visifac = lc_shade_lamp_visibility(sl, in->compat, in->position, &l);
+    if (visifac == 0.0f) /* includes the ≤ 0.001 cut-off and the spot cone: no light, no shadow ray */
         return;
 
-    lc_vec3 n = in->normal, v = in->to_eye, l = lc_v3_normalize(to_lamp);
     float inp = lc_v3_dot(n, l);
+    const lc_lamp_type type = lamp->type;
+    if (type == LC_LAMP_HEMI) {
+        /* Hemi (bi-lamp-types.md §4.2): its own diffuse 0.5·N·L + 0.5 whatever the shader, no
+         * terminator fix, never a shadow; its own specular, ungated by N·L. */
+        float is = lamp->use_diffuse ? 0.5f * inp + 0.5f : 0.0f;
+        float i = is > 0.0f ? is * mat->diffuse_intensity : is;
+        if (lamp->use_diffuse && i > 0.0f) {
+            for (int c = 0; c < 3; c++) {
+                out->shad[c] += i * lacol[c] * matcol[c];
+                out->diff[c] += i * lacol[c] * matcol[c];
+            }
+        }
+        if (mat->specular_intensity != 0.0f && lamp->use_specular && !lamp->use_only_shadow) {
+            lc_vec3 h = lc_v3_normalize(lc_v3_add(l, v));
+            float t = 0.5f * lc_v3_dot(n, h) + 0.5f;
+            float sp = mat->specular_intensity * lc_shade_spec(t, mat->specular_hardness);
+            for (int c = 0; c < 3; c++)
+                out->spec[c] += sp * lacol[c] * speccol[c];
+        }
+        return;
+    }
     bool ray_shadow = has_ray_shadow(in, lamp);
     bool receives = in->use_shadows && mat->use_shadows;
 
     /* Terminator correction: on smooth faces with ray shadows, n·l is remapped from
      * [t, 1] to [0, 1] through phongcorr = (inp − t)/(inp·(1 − t)), t = ob->smoothresh.
-     * (The `sbias` case is absent: our materials have sbias = 0.) */
+     * (The `sbias` case is absent: our materials have sbias = 0.) Area lamps skip it. */
     float phongcorr = 1.0f;
-    if (receives && mat->use_ray_shadow_bias && ray_shadow && in->smooth) {
+    if (type != LC_LAMP_AREA && receives && mat->use_ray_shadow_bias && ray_shadow && in->smooth) {
         float t = in->smooth_threshold;
         phongcorr = inp > t ? (inp - t) / (inp * (1.0f - t)) : 0.0f;
     }
+
+    /* Area lamps: inp becomes the form factor E, but only with diffuse on (the No Diffuse
+     * trap: the specular is then scaled by the plain N·L to the centre). */
+    if (type == LC_LAMP_AREA && lamp->use_diffuse)
+        inp = sl->area ? lc_area_energy(sl->area, in->position, n) : 0.0f;
 
     /* No Diffuse still evaluates the shadow and the specular. */
     float is = lamp->use_diffuse ? diffuse_shader(mat, inp, n, l, v) : 0.0f;
@@ -141,7 +241,10 @@ static void shade_one_light(const lc_shade_input *in, const lc_shade_lamp *sl, i
     shadfac *= phongcorr;
     if (shadfac > 0.0f && mat->specular_intensity != 0.0f && lamp->use_specular &&
         !lamp->use_only_shadow) {
-        float t = shadfac * mat->specular_intensity * visifac * specular_shader(mat, n, l, v);
+        float sf = specular_shader(mat, n, l, v);
+        if (type == LC_LAMP_AREA)
+            sf *= inp; /* "area lamp correction": E, or N·L with No Diffuse */
+        float t = shadfac * mat->specular_intensity * visifac * sf;
         for (int c = 0; c < 3; c++)
             out->spec[c] += t * lacol[c] * speccol[c];
     }

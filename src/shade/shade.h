@@ -29,12 +29,20 @@ typedef struct lc_shade_input {
     float world_ambient[3];       /* world ambr, ambg, ambb */
 } lc_shade_input;
 
+struct lc_area;
+
 /* A lamp ready for shading (a LampRen). */
 typedef struct lc_shade_lamp {
     lc_vec3 position;             /* lar->co, render space */
     const lc_lamp *lamp;          /* its curve must have been built */
     float color[3];               /* lc_lamp_shading_color: signed energy × colour */
     uint32_t layers;              /* lar->lay = ob->lay & 0xFFFFFF */
+    /* Orientation (lc_shade_lamp_orient; prepare gives the identity: pointing down −Z). */
+    lc_vec3 axis;                 /* vec: the direction the light travels, unit (local −Z) */
+    lc_vec3 axis_x, axis_y;       /* M·(1,0,0), M·(0,1,0): local X, Y with the object scale */
+    float imat[3][3];             /* spot: inverse of M with normalised columns, imat[row][col] */
+    float maxdist;                /* sun: the ray length (scene-box diagonal), set by the caller */
+    const struct lc_area *area;   /* AREA lamps: form factor and jitter tables (caller-owned) */
 } lc_shade_lamp;
 
 /* The light fraction shadfac[3] (1 = fully lit) of lamp `lamp_index` at the sample; called
@@ -57,6 +65,16 @@ typedef struct lc_shade_result {
  * given. `source` must outlive `lamp`. */
 void lc_shade_lamp_prepare(lc_shade_lamp *lamp, const lc_lamp *source, lc_vec3 position,
                            uint32_t layers);
+
+/* Sets the orientation fields from the lamp object's world matrix (its 3×3 part is M). */
+void lc_shade_lamp_orient(lc_shade_lamp *lamp, const lc_mat4 *world_from_lamp);
+
+/* The light-travel direction of the lamp towards `p` for the types with a position (lv of
+ * lamp_get_visibility) and the visibility factor visifac: falloff (point, spot) × cone
+ * (spot, square spots included); 1 for sun, hemi and area; 0 = the lamp does not reach p.
+ * `to_lamp` receives the unit point→lamp direction L (sun, hemi: −axis). */
+float lc_shade_lamp_visibility(const lc_shade_lamp *lamp, lc_compat compat, lc_vec3 p,
+                               lc_vec3 *to_lamp);
 
 /* Shades one sample under `count` lamps. `light_fraction` may be NULL (every lamp fully
  * lit); `ctx` is passed through to it. */

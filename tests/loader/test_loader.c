@@ -450,7 +450,7 @@ static const bad_case bad_cases[] = {
      "objects[0].lamp.falloff_curve.handle_types", {"2 handle types", "a list of 1 item"}},
     {OBJ("      falloff_curve: {points: [[0, 1]]}\n"), 6, 31, "objects[0].lamp.falloff_curve.points",
      {"2..256 points", "a list of 1 item"}},
-    {OBJ("      type: SUN\n"), 6, 13, "objects[0].lamp.type", {"expected POINT", "got \"SUN\""}},
+    {OBJ("      type: LASER\n"), 6, 13, "objects[0].lamp.type", {"POINT, SUN, SPOT, HEMI, AREA", "got \"LASER\""}},
     {HDR "objects:\n  - {name: M, type: MESH, scale: [1, 0, 1], mesh: {primitive: CUBE}}\n", 3, 38,
      "objects[0].scale[1]", {"nonzero", "got 0"}},
     {HDR "objects:\n  - {name: M, type: MESH, mesh: {file: no_such_model.obj}}\n", 3, 40,
