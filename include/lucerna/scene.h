@@ -69,6 +69,11 @@ const char *lc_scene_object_name(const lc_scene *scene, int index);
  * mesh). The pointer lives as long as the scene; its curve is built. */
 const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name);
 
+/* What the scene asks for that is not rendered (buffer shadows, spot halos, BI's NaN cases),
+ * one line per lamp ("lamp \"Spot\": …\n"), written to buf (truncated to size, always
+ * NUL-terminated when size > 0; buf may be NULL). Returns the number of lines. */
+int lc_scene_warnings(const lc_scene *scene, char *buf, size_t size);
+
 /* Parses a compat value: "2.49" or "2.79" (also "2.490" and the like: compared as numbers).
  * Returns LC_ERROR_INVALID for anything else, leaving *out alone. */
 lc_status lc_compat_parse(const char *text, lc_compat *out);

@@ -23,7 +23,15 @@ static const char *const falloff_names[] = {"CONSTANT", "INVERSE_LINEAR", "INVER
 
 static void print_lamp(const lc_lamp *l)
 {
-    printf("    color %g %g %g  energy %g%s  distance %g  falloff %s", l->color[0], l->color[1],
+    printf("    type %s", lc_lamp_type_name(l->type));
+    if (l->type == LC_LAMP_SPOT)
+        printf("  spot_size %g (%g deg)  spot_blend %g%s", l->spot_size, l->spot_size * 57.29577951308232,
+               l->spot_blend, l->use_square ? "  square" : "");
+    if (l->type == LC_LAMP_AREA)
+        printf("  %s %g x %g  gamma %g  %d form-factor samples", l->shape == LC_AREA_RECTANGLE ? "rectangle" : "square",
+               l->shadow_soft_size, l->shape == LC_AREA_RECTANGLE ? l->size_y : l->shadow_soft_size, l->gamma,
+               lc_lamp_total_samples(l));
+    printf("\n    color %g %g %g  energy %g%s  distance %g  falloff %s", l->color[0], l->color[1],
            l->color[2], l->energy, l->use_negative ? " (negative)" : "", l->distance,
            falloff_names[l->falloff_type]);
     if (l->falloff_type == LC_FALLOFF_LINEAR_QUADRATIC_WEIGHTED)
@@ -34,10 +42,12 @@ static void print_lamp(const lc_lamp *l)
         printf(" (%d points)", l->falloff_curve.count);
     printf("%s%s%s%s\n", l->use_sphere ? "  sphere" : "", l->use_diffuse ? "" : "  no-diffuse",
            l->use_specular ? "" : "  no-specular", l->use_own_layer ? "  this-layer-only" : "");
-    if (l->shadow_method == LC_SHADOW_RAY)
+    if (l->shadow_method == LC_SHADOW_RAY && l->type != LC_LAMP_HEMI)
         printf("    ray shadow: %s, %d samples (%d rays), soft size %g, threshold %g%s%s\n",
-               l->shadow_ray_sample_method == LC_SHADOW_CONSTANT_QMC ? "constant QMC" : "adaptive QMC",
-               l->shadow_ray_samples, l->shadow_ray_samples * l->shadow_ray_samples,
+               l->shadow_ray_sample_method == LC_SHADOW_CONSTANT_QMC ? "constant QMC"
+               : l->shadow_ray_sample_method == LC_SHADOW_CONSTANT_JITTERED && l->type == LC_LAMP_AREA
+                   ? "constant jittered" : "adaptive QMC",
+               l->shadow_ray_samples, lc_lamp_total_samples(l),
                l->shadow_soft_size, l->shadow_adaptive_threshold,
                l->use_only_shadow ? ", only shadow" : "", l->use_shadow_layer ? ", shadow layer" : "");
     else
@@ -111,6 +121,10 @@ int lc_cli_info(int argc, char **argv)
         }
     }
     printf("triangles: %" PRIu64 "\n", total);
+    char warn[8192];
+    if (lc_scene_warnings(scene, warn, sizeof warn) > 0)
+        for (char *line = strtok(warn, "\n"); line; line = strtok(NULL, "\n"))
+            printf("warning: %s\n", line);
     if (lamps == 0)
         printf("warning: the scene has no lamp: only ambient light and emission will show\n");
     if (total == 0)

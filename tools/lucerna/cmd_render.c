@@ -241,6 +241,12 @@ int lc_cli_render(int argc, char **argv)
         return print_diag(&diag);
     }
     double t_loaded = now_seconds();
+    {
+        char warn[8192];
+        if (lc_scene_warnings(scene, warn, sizeof warn) > 0)
+            for (char *line = strtok(warn, "\n"); line; line = strtok(NULL, "\n"))
+                fprintf(stderr, "lucerna render: warning: %s\n", line);
+    }
 
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
