@@ -122,35 +122,58 @@ def write(path):
         else:
             l = o.data
             p("    lamp:")
-            p("      type: %s" % l.type)
+            t = l.type
+            b = lambda v: "true" if v else "false"
+            p("      type: %s" % t)
             p("      color: %s" % vec(l.color))
             p("      energy: %s" % f(l.energy))
-            p("      distance: %s" % f(l.distance))
-            p("      falloff_type: %s" % l.falloff_type)
-            p("      linear_attenuation: %s" % f(l.linear_attenuation))
-            p("      quadratic_attenuation: %s" % f(l.quadratic_attenuation))
-            if l.falloff_type == 'INVERSE_COEFFICIENTS':
-                p("      constant_coefficient: %s" % f(l.constant_coefficient))
-                p("      linear_coefficient: %s" % f(l.linear_coefficient))
-                p("      quadratic_coefficient: %s" % f(l.quadratic_coefficient))
-            if l.falloff_type == 'CUSTOM_CURVE':
-                cu = l.falloff_curve.curves[0]
-                p("      falloff_curve:")
-                p("        points: [%s]" % ", ".join(vec(pt.location) for pt in cu.points))
-                p("        handle_types: [%s]" % ", ".join(pt.handle_type for pt in cu.points))
-            p("      use_sphere: %s" % ("true" if l.use_sphere else "false"))
-            p("      use_negative: %s" % ("true" if l.use_negative else "false"))
-            p("      use_own_layer: %s" % ("true" if l.use_own_layer else "false"))
-            p("      use_diffuse: %s" % ("true" if l.use_diffuse else "false"))
-            p("      use_specular: %s" % ("true" if l.use_specular else "false"))
-            p("      shadow_method: %s" % l.shadow_method)
-            p("      shadow_ray_sample_method: %s" % l.shadow_ray_sample_method)
-            p("      shadow_ray_samples: %d" % l.shadow_ray_samples)
-            p("      shadow_soft_size: %s" % f(l.shadow_soft_size))
-            p("      shadow_adaptive_threshold: %s" % f(l.shadow_adaptive_threshold))
-            p("      use_only_shadow: %s" % ("true" if l.use_only_shadow else "false"))
-            p("      use_shadow_layer: %s" % ("true" if l.use_shadow_layer else "false"))
-            p("      shadow_color: %s" % vec(l.shadow_color))
+            if t != 'SUN':  # SUN lamps have no distance (scene-format.md, keys by lamp type)
+                p("      distance: %s" % f(l.distance))
+            if t in ('POINT', 'SPOT'):
+                p("      falloff_type: %s" % l.falloff_type)
+                p("      linear_attenuation: %s" % f(l.linear_attenuation))
+                p("      quadratic_attenuation: %s" % f(l.quadratic_attenuation))
+                if l.falloff_type == 'INVERSE_COEFFICIENTS':
+                    p("      constant_coefficient: %s" % f(l.constant_coefficient))
+                    p("      linear_coefficient: %s" % f(l.linear_coefficient))
+                    p("      quadratic_coefficient: %s" % f(l.quadratic_coefficient))
+                if l.falloff_type == 'CUSTOM_CURVE':
+                    cu = l.falloff_curve.curves[0]
+                    p("      falloff_curve:")
+                    p("        points: [%s]" % ", ".join(vec(pt.location) for pt in cu.points))
+                    p("        handle_types: [%s]" % ", ".join(pt.handle_type for pt in cu.points))
+                p("      use_sphere: %s" % b(l.use_sphere))
+            p("      use_negative: %s" % b(l.use_negative))
+            p("      use_own_layer: %s" % b(l.use_own_layer))
+            p("      use_diffuse: %s" % b(l.use_diffuse))
+            p("      use_specular: %s" % b(l.use_specular))
+            if t != 'HEMI':  # 2.79's HemiLamp has no shadow keys
+                p("      shadow_method: %s" % l.shadow_method)
+                p("      shadow_ray_sample_method: %s" % l.shadow_ray_sample_method)
+                if t == 'AREA':
+                    p("      shape: %s" % l.shape)
+                    p("      size: %s" % f(l.size))
+                    p("      size_y: %s" % f(l.size_y))
+                    p("      gamma: %s" % f(l.gamma))
+                    p("      shadow_ray_samples_x: %d" % l.shadow_ray_samples_x)
+                    p("      shadow_ray_samples_y: %d" % l.shadow_ray_samples_y)
+                    p("      use_umbra: %s" % b(l.use_umbra))
+                    p("      use_dither: %s" % b(l.use_dither))
+                    p("      use_jitter: %s" % b(l.use_jitter))
+                else:
+                    p("      shadow_ray_samples: %d" % l.shadow_ray_samples)
+                    p("      shadow_soft_size: %s" % f(l.shadow_soft_size))
+                p("      shadow_adaptive_threshold: %s" % f(l.shadow_adaptive_threshold))
+                p("      use_only_shadow: %s" % b(l.use_only_shadow))
+                p("      use_shadow_layer: %s" % b(l.use_shadow_layer))
+                p("      shadow_color: %s" % vec(l.shadow_color))
+            if t == 'SPOT':
+                p("      spot_size: %s" % f(l.spot_size))
+                p("      spot_blend: %s" % f(l.spot_blend))
+                p("      use_square: %s" % b(l.use_square))
+                p("      use_halo: %s" % b(l.use_halo))
+                p("      halo_intensity: %s" % f(l.halo_intensity))
+                p("      halo_step: %d" % l.halo_step)
     with open(path, "w") as fh:
         fh.write("\n".join(out) + "\n")
 

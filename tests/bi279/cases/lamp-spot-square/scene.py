@@ -1,0 +1,15 @@
+# A square spot without blend, hard ray shadow (bi-lamp-types.md §2.2).
+import bpy, math, common
+common.frame(aa=False)
+common.floor_sphere_box()
+o = bpy.data.objects['Lamp']
+o.data.type = 'SPOT'
+l = o.data
+o.location = (0.0, -0.5, 4.5)
+o.rotation_euler = (0.2, 0.0, 0.3)
+l.spot_size = math.radians(55)
+l.spot_blend = 0.0
+l.use_square = True
+l.falloff_type = 'CONSTANT'
+l.shadow_method = 'RAY_SHADOW'
+l.shadow_ray_samples = 1
