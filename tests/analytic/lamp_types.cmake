@@ -1,0 +1,1 @@
+lc_test(lamp_types analytic/test_lamp_types.c analytic lc_render)
