@@ -154,6 +154,11 @@ const char *lc_lamp_type_name(lc_lamp_type type);
  * cut-off is not applied here (it applies to the product with the falloff). */
 float lc_lamp_spot_cone(const lc_lamp *lamp, lc_compat compat, float c);
 
+/* A spot's visifac at distance r on a line whose cosine to the axis is c (for a square spot
+ * the cosine of the larger per-axis angle): lc_lamp_visibility(r) × lc_lamp_spot_cone(c), then
+ * the ≤ 0.001 cut-off (lamp_get_visibility). */
+float lc_lamp_spot_visibility(const lc_lamp *lamp, lc_compat compat, float r, float c);
+
 /* spotsi = cos(spot_size/2) (with use_halo the angle is clamped to 170° first) and
  * spotbl = (1 − spotsi)·spot_blend, as add_render_lamp computes them per compat. */
 void lc_lamp_spot_constants(const lc_lamp *lamp, lc_compat compat, float *spotsi, float *spotbl);

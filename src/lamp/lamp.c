@@ -87,6 +87,15 @@ float lc_lamp_spot_cone(const lc_lamp *lamp, lc_compat compat, float c)
     return c;
 }
 
+float lc_lamp_spot_visibility(const lc_lamp *lamp, lc_compat compat, float r, float c)
+{
+    float visifac = lc_lamp_visibility(lamp, compat, r);
+    if (visifac == 0.0f)
+        return 0.0f;
+    visifac *= lc_lamp_spot_cone(lamp, compat, c);
+    return visifac <= 0.001f ? 0.0f : visifac;
+}
+
 float lc_lamp_spot_square_cosine(float qx, float qy, float qz)
 {
     if (!(qz < 0.0f))

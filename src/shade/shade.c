@@ -68,9 +68,8 @@ float lc_shade_lamp_visibility(const lc_shade_lamp *sl, lc_compat compat, lc_vec
     *to_lamp = lc_v3_normalize(d);
     if (lamp->type == LC_LAMP_AREA)
         return 1.0f; /* the distance behaviour is all in the form factor */
-    float visifac = lc_lamp_visibility(lamp, compat, lc_v3_length(d));
-    if (lamp->type != LC_LAMP_SPOT || visifac == 0.0f)
-        return visifac;
+    if (lamp->type != LC_LAMP_SPOT)
+        return lc_lamp_visibility(lamp, compat, lc_v3_length(d));
     lc_vec3 lv = lc_v3_neg(*to_lamp); /* lamp → point */
     float c;
     if (lamp->use_square) {
@@ -86,8 +85,7 @@ float lc_shade_lamp_visibility(const lc_shade_lamp *sl, lc_compat compat, lc_vec
     } else {
         c = lc_v3_dot(lv, sl->axis);
     }
-    visifac *= lc_lamp_spot_cone(lamp, compat, c);
-    return visifac <= 0.001f ? 0.0f : visifac;
+    return lc_lamp_spot_visibility(lamp, compat, lc_v3_length(d), c);
 }
 
 /* add_render_lamp clears LA_SHAD_RAY when scene raytracing is off. */

@@ -359,5 +359,47 @@ run info ../scenes/broken.yaml
 expect_rc 2 "info of an invalid scene"
 err_has "broken.yaml:5:51:" "info of an invalid scene"
 
+# Spot lamps in lucerna falloff: falloff × cone. 2.79's default spot: 45° cone, blend 0.15,
+# Inverse Square D = 25. On the axis at r = 5: 25/(25 + 25) = 0.5; at 21° with Constant falloff
+# the cone factor cos 21° · smoothstep(u), u = (cos 21° − cos 22.5°)/((1 − cos 22.5°)·0.15)
+# = 0.8766 (bi-lamp-types.md §9: 0.87659); at 23° outside the cone: 0.
+run falloff --compat 2.79 --set type=SPOT --at 5
+expect_rc 0 "falloff of a spot"
+out_has "^5${TAB}0.5${TAB}0.5$" "falloff of a spot on its axis"
+run falloff --compat 2.79 --set type=SPOT --set falloff_type=CONSTANT --at 1 --angle 21
+out_has "^1${TAB}0.8765" "falloff of a spot at 21 degrees"
+run falloff --compat 2.79 --set type=SPOT --at 1 --angle 23
+out_has "^1${TAB}0${TAB}0$" "falloff of a spot outside its cone"
+for t in SUN HEMI AREA; do
+    run falloff --set type=$t --at 1
+    expect_rc 2 "falloff refuses a $t lamp"
+    err_has "a $t lamp has no distance falloff" "falloff refuses a $t lamp"
+done
+run falloff --at 1 --angle 10
+expect_rc 2 "--angle with a point lamp"
+# A spot's default buffer shadow and its halo: one warning line in info and render.
+cat >"$T/spot.yaml" <<'YAML'
+format: lucerna/1
+render: {resolution_x: 8, resolution_y: 6}
+objects:
+  - {name: Spot, type: LAMP, lamp: {type: SPOT, use_halo: true}}
+  - {name: Sun, type: LAMP, lamp: {type: SUN}}
+YAML
+run info "$T/spot.yaml"
+expect_rc 0 "info of a spot"
+out_has '^warning: lamp "Spot": BUFFER_SHADOW is not rendered.*halo' "info warns about the spot"
+[ "$(grep -c '^warning: lamp' "$T/out")" -eq 1 ] && ok || bad "info: one warning per lamp"
+run render "$T/spot.yaml" -o "$T/spot.png"
+expect_rc 0 "render of a spot"
+err_has 'lucerna render: warning: lamp "Spot": BUFFER_SHADOW' "render warns about the spot"
+cat >"$T/sun.yaml" <<'YAML'
+format: lucerna/1
+objects:
+  - {name: Sun, type: LAMP, lamp: {type: SUN, distance: 3}}
+YAML
+run info "$T/sun.yaml"
+expect_rc 2 "a sun with a distance"
+err_has "sun.yaml:3:47: error: objects\[0\].lamp.distance: SUN lamps have no distance" "a sun with a distance"
+
 echo "$PASS passed, $FAIL failed"
 [ "$FAIL" -eq 0 ]

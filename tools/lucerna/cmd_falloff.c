@@ -1,4 +1,5 @@
 /* lucerna falloff: prints a lamp's distance factor and intensity (scene-format.md §8). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,9 @@ static const char falloff_help[] =
     "  --plot-size WxH     the plot's size in points (SVG) or pixels (PNG); default 800x500,\n"
     "                      200 to 8192 each\n"
     "  --title TEXT        the plot's title\n"
+    "  --angle DEG         spot lamps: the line DEG degrees off the spot axis (default 0):\n"
+    "                      visibility is falloff times the cone factor; sun, hemi and area\n"
+    "                      lamps are refused (they have no distance falloff)\n"
     "\n"
     "Exit status: 0 success, 1 the output or the plot could not be written, 2 a bad command\n"
     "line or scene.\n";
@@ -296,6 +300,7 @@ int lc_cli_falloff(int argc, char **argv)
     const char *scene_path = NULL, *compat_text = NULL, *at = NULL;
     const char *from_text = NULL, *to_text = NULL, *steps_text = NULL;
     const char *plot_path = NULL, *size_text = NULL, *title_text = NULL, *preset = NULL;
+    const char *angle_text = NULL;
     const char *sets[MAX_SETS], *lamp_names[MAX_LAMPS], *variant_args[MAX_VARIANTS];
     int set_count = 0, lamp_count = 0, variant_count = 0;
 
@@ -315,6 +320,7 @@ int lc_cli_falloff(int argc, char **argv)
                             : !strcmp(a, "--plot-size") ? &size_text
                             : !strcmp(a, "--title")     ? &title_text
                             : !strcmp(a, "--preset")    ? &preset
+                            : !strcmp(a, "--angle")     ? &angle_text
                                                         : NULL;
         /* Repeatable options: their list, its length and its limit. */
         const char **list = !strcmp(a, "--set")       ? sets
@@ -502,6 +508,36 @@ int lc_cli_falloff(int argc, char **argv)
         }
     }
 
+    /* Spot lamps: falloff × cone along a line at --angle degrees off the axis (in the lamp's
+     * XZ plane, so a square spot's per-axis angle is the same). Sun, hemi and area lamps have
+     * no distance falloff to print. */
+    double angle = 0.0;
+    if (angle_text && !lc_cli_parse_double(angle_text, "--angle", &angle)) {
+        status = 2;
+        goto done;
+    }
+    if (angle_text && !(angle >= 0.0 && angle <= 180.0)) {
+        status = lc_cli_usage_error("falloff", "--angle: expected 0 to 180 degrees; got %s", angle_text);
+        goto done;
+    }
+    for (int c = 0; c < curve_count; c++) {
+        lc_lamp_type t = curves[c].lamp.type;
+        if (t == LC_LAMP_SUN || t == LC_LAMP_HEMI || t == LC_LAMP_AREA) {
+            fprintf(stderr, "lucerna falloff: error: %s%sa %s lamp has no distance falloff: %s\n",
+                    base_names[0] ? curves[c].label : "", base_names[0] ? ": " : "", lc_lamp_type_name(t),
+                    t == LC_LAMP_AREA ? "its light follows its form factor (lucerna render)"
+                                      : "the same light at every distance");
+            status = 2;
+            goto done;
+        }
+        if (angle_text && t != LC_LAMP_SPOT) {
+            status = lc_cli_usage_error("falloff", "--angle is for SPOT lamps; %s is a %s lamp", curves[c].label,
+                                        lc_lamp_type_name(t));
+            goto done;
+        }
+    }
+    float cos_angle = (float)cos(angle * 3.14159265358979323846 / 180.0);
+
     for (int c = 0; c < curve_count; c++) {
         curves[c].vis = malloc((size_t)count * sizeof *curves[c].vis);
         curves[c].intens = malloc((size_t)count * sizeof *curves[c].intens);
@@ -511,7 +547,9 @@ int lc_cli_falloff(int argc, char **argv)
         }
         float energy = lc_lamp_signed_energy(&curves[c].lamp);
         for (long i = 0; i < count; i++) {
-            curves[c].vis[i] = lc_lamp_visibility(&curves[c].lamp, compat, (float)dist[i]);
+            curves[c].vis[i] = curves[c].lamp.type == LC_LAMP_SPOT
+                                   ? lc_lamp_spot_visibility(&curves[c].lamp, compat, (float)dist[i], cos_angle)
+                                   : lc_lamp_visibility(&curves[c].lamp, compat, (float)dist[i]);
             curves[c].intens[i] = (double)(energy * curves[c].vis[i]);
         }
     }
