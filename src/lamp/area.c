@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Area lamp: jitter table, sub-rectangle corners and the Stokes form factor
  * (bi-lamp-types.md §5.1–§5.3). */
 #include "lamp/area.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The area lamp's set-up and form factor (bi-lamp-types.md §5): the relaxed jitter table of
  * init_jitter_plane with its dither and noise copies, the sub-rectangle corners of
  * area_lamp_vectors and the Stokes form factor E of area_lamp_energy_multisample.

@@ -1,5 +1,7 @@
+/* SPDX-License-Identifier: MIT */
 #include "lamp/shadow.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "qmc/qmc.h"
@@ -341,4 +343,32 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
         stats->early_exit = n < g.max;
     }
     return 1.0f - fac / (float)n;
+}
+
+uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3 *out)
+{
+    if (!query || !query->lamp || !query->origins || origin >= query->origin_count ||
+        query->origin_count > LC_SHADOW_MAX_ORIGINS)
+        return 0;
+    /* The rectangle source of spot, sun and area lamps gets no region yet: those rays are
+     * never culled (always traced), which is correct, only slower. */
+    if (query->rect)
+        return 0;
+    uint32_t samples = lc_shadow_samples(query->lamp);
+    float soft = query->lamp->shadow_soft_size;
+    if (samples * samples < 2 || soft == 0.0f || !isfinite(soft))
+        return 0;
+    lc_vec3 ru, rv, lamp = query->lamp_position;
+    lc_shadow_basis(query, query->origins[origin], &ru, &rv);
+    /* (cos, sin) of 2πk/8, and 1/cos(π/8) = sqrt(4 − 2·sqrt(2)) for the circumscribed radius */
+    static const double h = 0.70710678118654752440;
+    static const double cs[8][2] = {{1, 0}, {h, h}, {0, 1}, {-h, h}, {-1, 0}, {-h, -h}, {0, -1}, {h, -h}};
+    _Static_assert(LC_SHADOW_REGION_SIDES == 8, "the table is an octagon");
+    double radius = 0.5 * fabs((double)soft) * (1.0 + 1e-6) * 1.0823922002923939688;
+    for (uint32_t k = 0; k < LC_SHADOW_REGION_SIDES; k++) {
+        double c = radius * cs[k][0], s = radius * cs[k][1];
+        out[k] = lc_v3((float)(lamp.x + c * ru.x + s * rv.x), (float)(lamp.y + c * ru.y + s * rv.y),
+                       (float)(lamp.z + c * ru.z + s * rv.z));
+    }
+    return LC_SHADOW_REGION_SIDES;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Constant Jittered area shadows (rayshade.c ray_shadow_jitter, bi-lamp-types.md §5.3),
  * through the same 16-ray batches as the QMC estimator. */
 #include "lamp/shadow.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The render-ready form of a scene: world-space meshes in one ray accelerator, the BI camera,
  * the lamps prepared for shading, the OSA pattern and filter table. Built once per render,
  * then read-only (shared by all render threads). */
@@ -8,6 +9,7 @@
 #include <stdint.h>
 
 #include "accel/accel.h"
+#include "accel/shaft.h"
 #include "geom/mesh.h"
 #include "lucerna/render.h"
 #include "render/camera.h"
@@ -44,6 +46,8 @@ typedef struct lc_render_state {
     struct lc_area *areas;          /* one per AREA lamp (lamps[i].area points here) */
     float maxdist;                  /* the sun's ray length: the scene-box diagonal */
     uint64_t triangles;
+    lc_shadow_culling shadow_culling; /* ON, OFF or VERIFY (render/shadow_cull.h) */
+    lc_shaft *shaft;                /* the culling structure; NULL when not culling */
     lc_shadow_ray_hook shadow_ray_hook; /* NULL in lc_render */
     void *shadow_ray_hook_ctx;
 } lc_render_state;
@@ -51,6 +55,10 @@ typedef struct lc_render_state {
 /* Builds the state for `scene`. On error everything built so far is freed. */
 lc_status lc_render_state_build(lc_render_state *state, const lc_scene *scene, lc_diag *diag);
 void lc_render_state_free(lc_render_state *state);
+
+/* The state's meshes as the accelerators take them (mesh index = accel index): layers and
+ * the cast-shadow flag of each. A new array (free it), or NULL when out of memory. */
+lc_accel_mesh *lc_render_accel_meshes(const lc_render_state *state);
 
 /* lc_render with the state's shadow_ray_hook set to (hook, hook_ctx); lc_render passes NULL. */
 lc_status lc_render_internal(const lc_scene *scene, const lc_render_options *options,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shading one tile (see tile.h). BI's per-pixel flow (bi-lamp-model.md §8): the samples of a
  * pixel are traced, grouped by the BI triangle they hit, and each group is shaded once at
  * the centLut-quantised centroid of its samples (every sample with Full OSA), on the plane of
@@ -13,10 +14,12 @@
 #include "core/rng.h"
 #include "lamp/area.h"
 #include "lamp/shadow.h"
+#include "render/shadow_cull.h"
 
 lc_status lc_tile_counts_init(lc_tile_counts *counts, int lamp_count)
 {
     memset(counts, 0, sizeof *counts);
+    counts->mismatch_pixel = UINT64_MAX;
     counts->lamp_shadow_rays = calloc((size_t)(lamp_count > 0 ? lamp_count : 1), sizeof(uint64_t));
     return counts->lamp_shadow_rays ? LC_OK : LC_ERROR_NOMEM;
 }
@@ -27,6 +30,16 @@ void lc_tile_counts_add(lc_tile_counts *into, const lc_tile_counts *from, int la
     into->shading_points += from->shading_points;
     into->shadow_rays += from->shadow_rays;
     into->adaptive_early_exits += from->adaptive_early_exits;
+    into->shadow_calls += from->shadow_calls;
+    into->culled_lit += from->culled_lit;
+    into->culled_occluded += from->culled_occluded;
+    into->unused += from->unused;
+    into->cull_mismatches += from->cull_mismatches;
+    if (from->mismatch_pixel < into->mismatch_pixel) {
+        into->mismatch_pixel = from->mismatch_pixel;
+        into->mismatch_x = from->mismatch_x, into->mismatch_y = from->mismatch_y;
+        into->mismatch_lamp = from->mismatch_lamp, into->mismatch_value = from->mismatch_value;
+    }
     if (into->lamp_shadow_rays && from->lamp_shadow_rays)
         for (int i = 0; i < lamp_count; i++)
             into->lamp_shadow_rays[i] += from->lamp_shadow_rays[i];
@@ -87,6 +100,16 @@ static void sky_color(const lc_render_state *state, float xs, float ys, float ou
         b = 1.0f;
     for (int c = 0; c < 3; c++)
         out[c] = (1.0f - b) * w->horizon_color[c] + b * w->zenith_color[c];
+}
+
+/* The sky of image pixel (x, y): BI's `sky_tile` calls `shadeSkyPixel` at the pixel's integer
+ * BI coordinates, its lower-left corner, not its centre (measured against BI 2.79: with the
+ * centre the Blend sky is half a pixel off in y). */
+static void sky_pixel(const lc_render_state *state, int x, int y, float out[3])
+{
+    float xs, ys;
+    lc_camera_sample_position(&state->camera, x, y, -0.5f, -0.5f, &xs, &ys);
+    sky_color(state, xs, ys, out);
 }
 
 /* Where the view ray (org, dir) meets the plane through `a` with normal `fn`
@@ -210,7 +233,9 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
     /* isec.lay: the lamp's layers with Layer or "This Layer Only" shadows, else all. */
     o.layer_mask = (lamp->lamp->use_own_layer || lamp->lamp->use_shadow_layer) ? lamp->layers : 0xFFFFFFFFu;
     lc_shadow_stats st;
-    float f;
+    memset(&st, 0, sizeof st);
+    float f = 1.0f;
+    bool lit = false;
     if (lp->type == LC_LAMP_AREA && lp->shadow_ray_sample_method == LC_SHADOW_CONSTANT_JITTERED && lamp->area) {
         lc_jitter_query jq;
         jq.lamp_position = lamp->position;
@@ -225,9 +250,21 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
         jq.table = lc_area_shadow_table(lamp->area, lp, c->sx, c->sy, &nk, scratch);
         f = lc_shadow_jitter_fraction(&jq, occluded, &o, &st, NULL);
     } else {
-        f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+        lit = lc_shadow_cull_lit(state, &q, &o.skip, o.layer_mask);
+        if (!lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY)
+            f = lc_shadow_light_fraction(&q, occluded, &o, &st);
+    }
+    if (lit && f != 1.0f) {
+        c->counts->cull_mismatches++;
+        if (pixel < c->counts->mismatch_pixel) {
+            c->counts->mismatch_pixel = pixel;
+            c->counts->mismatch_x = c->sx, c->counts->mismatch_y = c->sy;
+            c->counts->mismatch_lamp = lamp_index, c->counts->mismatch_value = f;
+        }
     }
     if (c->owned) {
+        c->counts->culled_lit += lit ? 1u : 0u;
+        c->counts->shadow_calls += !lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY ? 1u : 0u;
         c->counts->shadow_rays += st.rays;
         c->counts->lamp_shadow_rays[lamp_index] += st.rays;
         c->counts->adaptive_early_exits += st.early_exit ? 1u : 0u;
@@ -292,12 +329,15 @@ static void shade_at(const lc_render_state *state, const hit_group *g, int sx, i
     in.use_raytrace = scene->render.use_raytrace;
     in.material = rm->material;
     memcpy(in.world_ambient, scene->world.ambient_color, sizeof in.world_ambient);
+    in.skip_unused_shadows = state->shadow_culling != LC_SHADOW_CULLING_OFF;
     shade_ctx ctx = {state, g, sx, sy, mask, sample, a, fn, owned, counts, rays};
     lc_shade_result res;
     lc_shade_sample(&in, state->lamps, state->lamp_count, light_fraction, &ctx, &res);
     memcpy(out_rgb, res.combined, 3 * sizeof(float));
-    if (owned)
+    if (owned) {
         counts->shading_points++;
+        counts->unused += (uint64_t)res.shadows_unused;
+    }
 }
 
 static bool trace(const lc_render_state *state, float xs, float ys, lc_accel_hit *hit)
@@ -400,7 +440,7 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
                     g.mask = 1;
                     shade_at(state, &g, x, y, 1u, 0u, xs, ys, NULL, -1, true, counts, px);
                 } else {
-                    sky_color(state, xs, ys, px);
+                    sky_pixel(state, x, y, px);
                 }
                 px[3] = 1.0f;
             }
@@ -426,13 +466,17 @@ bool lc_tile_render(lc_tile_worker *worker, int x0, int y0, int x1, int y1, lc_i
             float *px = lc_image_pixel(image, x - origin_x, y - origin_y);
             memcpy(px, src, 4 * sizeof(float));
             if (px[3] < 1.0f) {
-                lc_camera_sample_position(cam, x, y, 0.0f, 0.0f, &xs, &ys);
-                sky_color(state, xs, ys, sky);
+                sky_pixel(state, x, y, sky);
                 float under = 1.0f - px[3];
                 for (int c = 0; c < 3; c++)
                     px[c] += under * sky[c];
                 px[3] = 1.0f;
             }
+            /* BI's `clamp_alpha_rgb_range`, after the sky: the filter's negative lobes
+             * (Mitchell, Catmull-Rom, …) may leave RGB below 0 and alpha outside 0…1. */
+            for (int c = 0; c < 3; c++)
+                px[c] = fmaxf(px[c], 0.0f);
+            px[3] = fminf(fmaxf(px[3], 0.0f), 1.0f);
         }
     return true;
 }

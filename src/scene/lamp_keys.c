@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: MIT */
 /* The `lamp` mapping of a LAMP object (scene-format.md §7), shared by the scene loader and
  * lc_lamp_apply_sets. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "scene/fields.h"
+#include "scene/keys.h"
 
 static bool compat_gated(lc_load_ctx *c, const lc_yaml_node *node, const char *path,
                          const char *const *names_249, const char *what)
@@ -54,7 +55,7 @@ static bool parse_points(lc_load_ctx *c, const lc_yaml_node *node, const char *p
 static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
                         lc_curve *curve)
 {
-    if (!lc_check_fields(c, map, path, lc_curve_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_curve, ~0u))
         return false;
     char p[LC_DIAG_PATH_MAX];
     const lc_yaml_node *points = lc_yaml_get(map, "points");
@@ -95,7 +96,7 @@ static bool check_type_keys(lc_load_ctx *c, const lc_yaml_node *map, const char 
     for (size_t i = 0; i < map->count; i++) {
         const lc_yaml_node *k = map->items[2 * i];
         bool own = false;
-        for (const lc_field *f = lc_lamp_fields; f->name; f++)
+        for (const lc_scene_key *f = lc_keys_lamp; f->name; f++)
             own = own || (!strcmp(f->name, k->text) && (f->mask & (1u << type)));
         if (!own) {
             char p[LC_DIAG_PATH_MAX];
@@ -133,7 +134,7 @@ static bool type_value_error(lc_load_ctx *c, const lc_yaml_node *map, const char
 
 bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc_lamp *lamp)
 {
-    if (!lc_check_fields(c, map, path, lc_lamp_fields, ~0u))
+    if (!lc_check_key_table(c, map, path, lc_keys_lamp, ~0u))
         return false;
     /* Work on a copy so that *lamp is untouched on failure (lc_lamp_apply_sets). */
     lc_lamp *l = malloc(sizeof *l);
@@ -151,7 +152,7 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
             l->shadow_method = LC_SHADOW_NONE;
         l->type = (lc_lamp_type)type;
     }
-    ok = ok && lc_get_fields(c, map, path, lc_lamp_fields, 1u << type, l);
+    ok = ok && lc_get_keys(c, map, path, lc_keys_lamp, 1u << type, l);
     if (ok && type == LC_LAMP_AREA)
         ok = read_alias(c, map, path, "size", "shadow_soft_size", false, &l->shadow_soft_size) &&
              read_alias(c, map, path, "shadow_ray_samples_x", "shadow_ray_samples", true, &l->shadow_ray_samples);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* What a scene asks for that Lucerna does not render, one line per lamp (lucerna render and
  * info print them). */
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sun, hemi, spot and area lamps end to end (bi-lamp-types.md): closed forms on a plane seen
  * by an orthographic camera, per-type flags, determinism across threads and regions, and the
  * new scene keys' bad inputs. Each expected value is computed here from the sheet's formulas,
@@ -37,6 +38,7 @@ static void pixel_point(int x, int y, double p[3])
 static const float *render_pixels(const char *label, const char *text, const char *const *sets,
                                   int n, lc_image **keep)
 {
+    *keep = NULL;
     lc_scene *s = lc_check_load(label, "types.yaml", text, sets, n);
     if (!s) return NULL;
     lc_image *img = lc_check_render(label, s, 2, NULL, NULL);
@@ -226,7 +228,7 @@ static void test_flags(void)
                  HDR "  - {name: L, type: LAMP, location: [0, 0, 4], lamp: %s}\n"
                      "  - {name: Base, type: LAMP, location: [0, 0, 4], lamp: {type: SUN, energy: 0.5}}\n",
                  lamps[k]);
-        lc_image *a, *b, *c;
+        lc_image *a = NULL, *b = NULL, *c = NULL;
         const float *pa = render_pixels("flags", text, NULL, 0, &a);
         const char *neg[] = {"objects.L.lamp.use_negative=true"};
         const float *pb = render_pixels("negative", text, neg, 1, &b);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The type-specific pieces of the lamp model (bi-lamp-types.md): the spot constants and cone
  * factor (§2, §9), the area form factor against the sheet's values (§9), the jitter table's
  * dither copies and the Constant Jittered estimator's OSA mask cycling (§5.3). */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A rectangular area lamp with gamma, 1 sample, hard shadow (bi-lamp-types.md §5).
 import bpy, math, common
 common.frame(aa=False)

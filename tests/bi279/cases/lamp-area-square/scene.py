@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A square area lamp, 1 sample: form factor of the whole square, hard shadow from its centre
 # (Constant Jittered, S = 1; bi-lamp-types.md §5).
 import bpy, math, common

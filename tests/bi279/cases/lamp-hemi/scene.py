@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A hemi lamp: 0.5·N·L + 0.5 and its own specular, never a shadow (bi-lamp-types.md §4).
 import bpy, math, common
 common.frame(aa=False)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A round spot with a blend zone and a hard ray shadow (bi-lamp-types.md §2).
 import bpy, math, common
 common.frame(aa=False)

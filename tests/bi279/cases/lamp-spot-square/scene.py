@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A square spot without blend, hard ray shadow (bi-lamp-types.md §2.2).
 import bpy, math, common
 common.frame(aa=False)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A sun with a hard ray shadow: no falloff (bi-lamp-types.md §3).
 import bpy, math, common
 common.frame(aa=False)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A square area lamp, 3 x 3 Constant Jittered samples with Umbra (bi-lamp-types.md §5.3).
 import bpy, math, common
 common.frame(aa=False)
