@@ -79,7 +79,10 @@ class RenderStats(Structure):
                 ("lamp_count", c_int), ("lamp_names", POINTER(c_char_p)),
                 ("lamp_shadow_rays", POINTER(c_uint64)), ("threads", c_int),
                 ("seconds_build", c_double), ("seconds_render", c_double),
-                ("triangles", c_uint64)]
+                ("triangles", c_uint64), ("shadow_calls", c_uint64),
+                ("shadow_calls_culled_lit", c_uint64), ("shadow_calls_culled_occluded", c_uint64),
+                ("shadow_calls_unused", c_uint64), ("shadow_culling", c_int),
+                ("shadow_cull_bytes", c_uint64)]
 
 
 class ObjectInfo(Structure):
