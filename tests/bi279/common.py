@@ -39,3 +39,14 @@ def floor_sphere_box(smooth=True):
     red.diffuse_color = (0.8, 0.15, 0.1)
     sphere.data.materials.append(red)
     return floor, sphere, box
+
+def typed_lamp(kind, location=None, rotation=None):
+    """The startup lamp turned into a `kind` lamp (SPOT, SUN, HEMI, AREA), moved and turned
+    when given; returns its (re-typed) datablock."""
+    o = bpy.data.objects['Lamp']
+    o.data.type = kind
+    if location is not None:
+        o.location = location
+    if rotation is not None:
+        o.rotation_euler = rotation
+    return o.data

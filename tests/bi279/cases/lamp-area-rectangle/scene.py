@@ -3,11 +3,7 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'AREA'
-l = o.data
-o.location = (-0.5, -1.0, 3.0)
-o.rotation_euler = (0.3, -0.2, 0.5)
+l = common.typed_lamp('AREA', location=(-0.5, -1.0, 3.0), rotation=(0.3, -0.2, 0.5))
 l.shape = 'RECTANGLE'
 l.size = 2.5
 l.size_y = 0.6

@@ -3,8 +3,5 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'HEMI'
-l = o.data
-o.rotation_euler = (0.5, -0.3, 0.2)
+l = common.typed_lamp('HEMI', rotation=(0.5, -0.3, 0.2))
 l.energy = 0.7

@@ -3,11 +3,7 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'SPOT'
-l = o.data
-o.location = (0.5, -1.0, 4.0)
-o.rotation_euler = (0.25, 0.1, 0.0)
+l = common.typed_lamp('SPOT', location=(0.5, -1.0, 4.0), rotation=(0.25, 0.1, 0.0))
 l.spot_size = math.radians(70)
 l.spot_blend = 0.3
 l.shadow_method = 'RAY_SHADOW'

@@ -3,11 +3,7 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'SPOT'
-l = o.data
-o.location = (0.0, -0.5, 4.5)
-o.rotation_euler = (0.2, 0.0, 0.3)
+l = common.typed_lamp('SPOT', location=(0.0, -0.5, 4.5), rotation=(0.2, 0.0, 0.3))
 l.spot_size = math.radians(55)
 l.spot_blend = 0.0
 l.use_square = True

@@ -3,10 +3,7 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'SUN'
-l = o.data
-o.rotation_euler = (0.6, 0.2, 0.4)
+l = common.typed_lamp('SUN', rotation=(0.6, 0.2, 0.4))
 l.energy = 0.8
 l.shadow_method = 'RAY_SHADOW'
 l.shadow_ray_samples = 1

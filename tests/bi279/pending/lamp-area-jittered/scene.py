@@ -3,11 +3,7 @@
 import bpy, math, common
 common.frame(aa=False)
 common.floor_sphere_box()
-o = bpy.data.objects['Lamp']
-o.data.type = 'AREA'
-l = o.data
-o.location = (1.0, -1.5, 3.5)
-o.rotation_euler = (0.35, 0.2, 0.0)
+l = common.typed_lamp('AREA', location=(1.0, -1.5, 3.5), rotation=(0.35, 0.2, 0.0))
 l.size = 1.5
 l.distance = 3.0
 l.shadow_method = 'RAY_SHADOW'
