@@ -12,6 +12,8 @@ PACKAGES="$PACKAGES python3 python3-numpy man-db groff-base"
 if [ "${1:-}" = "--deb" ]; then
   PACKAGES="$PACKAGES debhelper dh-python dpkg-dev lintian fakeroot"
 fi
+# Slurm and munge: the farm's end-to-end test (tests/farm/test_slurm.sh) runs a one-node Slurm.
+PACKAGES="$PACKAGES slurm-wlm munge"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

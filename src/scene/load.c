@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "core/diag.h"
+#include "scene/anim.h"
 #include "scene/keys.h"
 #include "scene/scene.h"
 #include "scene/values.h"
@@ -58,6 +59,7 @@ static void render_defaults(lc_render_settings *r, lc_compat compat)
     r->use_raytrace = true;
     r->layers = 1u;
     r->color_management = new ? LC_COLOR_MANAGEMENT_SRGB : LC_COLOR_MANAGEMENT_NONE;
+    lc_frame_defaults(r);
 }
 
 static void world_defaults(lc_world *w, lc_compat compat)
@@ -570,6 +572,7 @@ void lc_scene_destroy(lc_scene *s)
         free(o->mesh.file);
     }
     free(s->objects);
+    lc_anim_free(s->anim);
     free(s->file);
     free(s->folder);
     lc_scene_free_source(s);
@@ -617,7 +620,8 @@ static lc_status build(lc_load_ctx *c, const lc_yaml_node *root, const char *nam
         !parse_world(c, section(root, "world"), &s->world) ||
         !parse_camera(c, section(root, "camera"), &s->camera) ||
         !parse_materials(c, section(root, "materials"), s) ||
-        !parse_objects(c, section(root, "objects"), s, s->folder)) {
+        !parse_objects(c, section(root, "objects"), s, s->folder) ||
+        !lc_parse_animation(c, section(root, "animation"), s)) {
         lc_scene_destroy(s);
         return c->status;
     }

@@ -46,6 +46,7 @@ typedef struct lc_render_settings {
     uint32_t seed;
     int threads;                    /* 0 = all cores */
     int shadow_culling;             /* 0 ON, 1 OFF, 2 VERIFY (render.shadow_culling) */
+    int frame_start, frame_end, frame_step, frame_current; /* anim.c */
 } lc_render_settings;
 
 typedef struct lc_world {
@@ -119,6 +120,8 @@ typedef struct lc_object {
     lc_lamp lamp;
 } lc_object;
 
+typedef struct lc_anim lc_anim; /* anim.c */
+
 struct lc_scene {
     lc_compat compat;
     char *file;                     /* the name errors cite (the scene path as given) */
@@ -138,6 +141,7 @@ struct lc_scene {
     size_t source_size;
     char **sets;
     int set_count;
+    lc_anim *anim;                  /* NULL without an `animation` section */
 };
 
 /* Keeps a copy of the text and sets a scene was built from in it (edit.c); LC_ERROR_NOMEM. */

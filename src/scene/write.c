@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The scene writer (lc_scene_write): a loaded scene back to a complete lucerna/1 file, YAML
  * or JSON, every key of every section in the order of the key tables (keys.h), so that
  * loading the output gives the same scene model bit for bit. */
@@ -13,6 +14,7 @@
 
 #include "core/diag.h"
 #include "io/image.h"
+#include "lucerna/anim.h"
 #include "scene/keys.h"
 #include "scene/scene.h"
 
@@ -564,6 +566,10 @@ static bool own_top(writer *w, const lc_scene_key *f, const void *base)
             end(e);
         }
         end(e);
+    } else if (!strcmp(f->name, "animation")) {
+        /* Not written yet (docs/animation.md): an animated scene is refused, not flattened. */
+        if (lc_scene_is_animated(s))
+            return unknown_own(w, f);
     } else {
         return unknown_own(w, f);
     }
