@@ -41,7 +41,12 @@ class Lamp(Structure):
                 ("shadow_ray_sample_method", c_int), ("shadow_ray_samples", c_int),
                 ("shadow_soft_size", c_float), ("shadow_adaptive_threshold", c_float),
                 ("use_only_shadow", c_bool), ("use_shadow_layer", c_bool),
-                ("shadow_color", c_float * 3)]
+                ("shadow_color", c_float * 3),
+                ("spot_size", c_float), ("spot_blend", c_float), ("use_square", c_bool),
+                ("use_halo", c_bool), ("halo_intensity", c_float), ("halo_step", c_int),
+                ("shape", c_int), ("size_y", c_float), ("gamma", c_float),
+                ("shadow_ray_samples_y", c_int), ("use_umbra", c_bool), ("use_dither", c_bool),
+                ("use_jitter", c_bool)]
 
 
 class Material(Structure):

@@ -13,7 +13,7 @@ _Static_assert(sizeof(lc_pixel_filter) == sizeof(int) && sizeof(lc_color_managem
                    sizeof(lc_diffuse_shader) == sizeof(int) &&
                    sizeof(lc_specular_shader) == sizeof(int) && sizeof(lc_lamp_type) == sizeof(int) &&
                    sizeof(lc_falloff) == sizeof(int) && sizeof(lc_shadow_method) == sizeof(int) &&
-                   sizeof(lc_shadow_sampling) == sizeof(int),
+                   sizeof(lc_shadow_sampling) == sizeof(int) && sizeof(lc_area_shape) == sizeof(int),
                "enum fields are int-sized");
 
 #define ANY {-HUGE_VAL, HUGE_VAL, false, false}
@@ -57,11 +57,14 @@ const char *const lc_falloff_names_249[] = {
 const char *const lc_handle_names[] = {"AUTO", "VECTOR", "AUTO_CLAMPED", NULL};
 const char *const lc_handle_names_249[] = {"AUTO", "VECTOR", NULL};
 const char *const lc_extend_names[] = {"EXTRAPOLATED", "HORIZONTAL", NULL};
-static const char *const lamp_type_names[] = {"POINT", NULL};
-static const char *const shadow_method_names[] = {"NOSHADOW", "RAY_SHADOW", NULL};
-static const char *const sample_method_names[] = {"ADAPTIVE_QMC", "CONSTANT_QMC", NULL};
-static const int sample_method_values[] = {LC_SHADOW_ADAPTIVE_QMC, LC_SHADOW_CONSTANT_QMC};
-static const int shadow_method_values[] = {LC_SHADOW_NONE, LC_SHADOW_RAY};
+/* Index order = lc_lamp_type values (DNA). */
+const char *const lc_lamp_type_names[] = {"POINT", "SUN", "SPOT", "HEMI", "AREA", NULL};
+static const char *const shadow_method_names[] = {"NOSHADOW", "RAY_SHADOW", "BUFFER_SHADOW", NULL};
+static const char *const sample_method_names[] = {"ADAPTIVE_QMC", "CONSTANT_QMC", "CONSTANT_JITTERED", NULL};
+static const int sample_method_values[] = {LC_SHADOW_ADAPTIVE_QMC, LC_SHADOW_CONSTANT_QMC,
+                                           LC_SHADOW_CONSTANT_JITTERED};
+static const int shadow_method_values[] = {LC_SHADOW_NONE, LC_SHADOW_RAY, LC_SHADOW_BUFFER};
+static const char *const area_shape_names[] = {"SQUARE", "RECTANGLE", NULL};
 
 const lc_scene_key lc_keys_top[] = {
     OWN("format", ALL), OWN("compat", ALL), OWN("render", ALL), OWN("world", ALL),
@@ -186,34 +189,66 @@ const lc_scene_key lc_keys_primitive[] = {
 #undef P
 
 #define L lc_lamp
+/* Masks are lamp types: a key belongs to the types of 2.79's RNA structs (PointLamp, SunLamp,
+ * SpotLamp, HemiLamp, AreaLamp; scene-format.md "Keys by lamp type"). */
+#define LT(t) (1u << LC_LAMP_##t)
+#define FALLOFF_LAMPS (LT(POINT) | LT(SPOT))
+#define SHADOW_LAMPS (LT(POINT) | LT(SPOT) | LT(SUN) | LT(AREA))
 const lc_scene_key lc_keys_lamp[] = {
-    ENUM("type", ALL, L, type, lamp_type_names, NULL),
+    ENUM("type", ALL, L, type, lc_lamp_type_names, NULL),
     FLOAT3("color", ALL, L, color, NONNEG, 0),
     FLOAT("energy", ALL, L, energy, NONNEG),
-    FLOAT("distance", ALL, L, distance, POS),
+    /* hemi: kept and unused (BI shows Dist for it); area: the energy scale */
+    FLOAT("distance", FALLOFF_LAMPS | LT(AREA) | LT(HEMI), L, distance, POS),
     /* INVERSE_COEFFICIENTS needs compat 2.79: lamp_keys.c checks */
-    ENUM("falloff_type", ALL, L, falloff_type, falloff_names, NULL),
-    FLOAT("linear_attenuation", ALL, L, linear_attenuation, CLOSED(0, 1)),
-    FLOAT("quadratic_attenuation", ALL, L, quadratic_attenuation, CLOSED(0, 1)),
-    FLOAT("constant_coefficient", ALL, L, constant_coefficient, NONNEG),
-    FLOAT("linear_coefficient", ALL, L, linear_coefficient, NONNEG),
-    FLOAT("quadratic_coefficient", ALL, L, quadratic_coefficient, NONNEG),
-    OWN("falloff_curve", ALL),
-    BOOL("use_sphere", ALL, L, use_sphere),
+    ENUM("falloff_type", FALLOFF_LAMPS, L, falloff_type, falloff_names, NULL),
+    FLOAT("linear_attenuation", FALLOFF_LAMPS, L, linear_attenuation, CLOSED(0, 1)),
+    FLOAT("quadratic_attenuation", FALLOFF_LAMPS, L, quadratic_attenuation, CLOSED(0, 1)),
+    FLOAT("constant_coefficient", FALLOFF_LAMPS, L, constant_coefficient, NONNEG),
+    FLOAT("linear_coefficient", FALLOFF_LAMPS, L, linear_coefficient, NONNEG),
+    FLOAT("quadratic_coefficient", FALLOFF_LAMPS, L, quadratic_coefficient, NONNEG),
+    OWN("falloff_curve", FALLOFF_LAMPS),
+    BOOL("use_sphere", FALLOFF_LAMPS, L, use_sphere),
     BOOL("use_negative", ALL, L, use_negative),
     BOOL("use_own_layer", ALL, L, use_own_layer),
     BOOL("use_diffuse", ALL, L, use_diffuse),
     BOOL("use_specular", ALL, L, use_specular),
-    ENUM("shadow_method", ALL, L, shadow_method, shadow_method_names, shadow_method_values),
-    ENUM("shadow_ray_sample_method", ALL, L, shadow_ray_sample_method, sample_method_names,
+    /* BUFFER_SHADOW only for spots, CONSTANT_JITTERED only for area lamps: lamp_keys.c */
+    ENUM("shadow_method", SHADOW_LAMPS, L, shadow_method, shadow_method_names, shadow_method_values),
+    ENUM("shadow_ray_sample_method", SHADOW_LAMPS, L, shadow_ray_sample_method, sample_method_names,
          sample_method_values),
-    INT("shadow_ray_samples", ALL, L, shadow_ray_samples, 1, 16, 0),
-    FLOAT("shadow_soft_size", ALL, L, shadow_soft_size, CLOSED(0, 100)),
-    FLOAT("shadow_adaptive_threshold", ALL, L, shadow_adaptive_threshold, CLOSED(0, 1)),
-    BOOL("use_only_shadow", ALL, L, use_only_shadow),
-    BOOL("use_shadow_layer", ALL, L, use_shadow_layer),
-    FLOAT3("shadow_color", ALL, L, shadow_color, NONNEG, 0),
+    INT("shadow_ray_samples", SHADOW_LAMPS & ~LT(AREA), L, shadow_ray_samples, 1, 16, 0),
+    /* AREA: the same field as shadow_ray_samples_x (lamp_keys.c reads the alias) */
+    OWN("shadow_ray_samples", LT(AREA)),
+    FLOAT("shadow_soft_size", SHADOW_LAMPS & ~LT(AREA), L, shadow_soft_size, CLOSED(0, 100)),
+    /* AREA: the same field as size (lamp_keys.c reads the alias) */
+    OWN("shadow_soft_size", LT(AREA)),
+    FLOAT("shadow_adaptive_threshold", SHADOW_LAMPS, L, shadow_adaptive_threshold, CLOSED(0, 1)),
+    /* hemi: the flag survives a type change and still removes the hemi's specular */
+    BOOL("use_only_shadow", SHADOW_LAMPS | LT(HEMI), L, use_only_shadow),
+    BOOL("use_shadow_layer", SHADOW_LAMPS, L, use_shadow_layer),
+    FLOAT3("shadow_color", SHADOW_LAMPS, L, shadow_color, NONNEG, 0),
+    /* spot: RNA spot_size is radians, hard 1° … 180° */
+    FLOAT("spot_size", LT(SPOT), L, spot_size, CLOSED(0.017453292, 3.1415927)),
+    FLOAT("spot_blend", LT(SPOT), L, spot_blend, CLOSED(0, 1)),
+    BOOL("use_square", LT(SPOT), L, use_square),
+    BOOL("use_halo", LT(SPOT), L, use_halo),
+    FLOAT("halo_intensity", LT(SPOT), L, halo_intensity, NONNEG),
+    INT("halo_step", LT(SPOT), L, halo_step, 0, 12, 0),
+    /* area */
+    ENUM("shape", LT(AREA), L, shape, area_shape_names, NULL),
+    FLOAT("size", LT(AREA), L, shadow_soft_size, CLOSED(0, 100)),
+    FLOAT("size_y", LT(AREA), L, size_y, CLOSED(0, 100)),
+    FLOAT("gamma", LT(AREA), L, gamma, POS),
+    INT("shadow_ray_samples_x", LT(AREA), L, shadow_ray_samples, 1, 16, 0),
+    INT("shadow_ray_samples_y", LT(AREA), L, shadow_ray_samples_y, 1, 16, 0),
+    BOOL("use_umbra", LT(AREA), L, use_umbra),
+    BOOL("use_dither", LT(AREA), L, use_dither),
+    BOOL("use_jitter", LT(AREA), L, use_jitter),
     END};
+#undef LT
+#undef FALLOFF_LAMPS
+#undef SHADOW_LAMPS
 #undef L
 
 const lc_scene_key lc_keys_curve[] = {OWN("points", ALL), OWN("handle_types", ALL),

@@ -49,7 +49,7 @@ extern const lc_scene_key lc_keys_camera[];   /* lc_scene_camera */
 extern const lc_scene_key lc_keys_material[]; /* name + lc_material */
 extern const lc_scene_key lc_keys_object[];   /* lc_object; mask = object types */
 extern const lc_scene_key lc_keys_primitive[];/* lc_primitive; mask = primitive types */
-extern const lc_scene_key lc_keys_lamp[];     /* lc_lamp */
+extern const lc_scene_key lc_keys_lamp[];     /* lc_lamp; mask = 1 << lc_lamp_type */
 extern const lc_scene_key lc_keys_curve[];    /* lc_curve (all own) */
 
 /* Mesh forms other than a primitive, and the union reported when none is given. */
@@ -64,6 +64,7 @@ extern const char *const lc_handle_names[];        /* lc_handle */
 extern const char *const lc_handle_names_249[];
 extern const char *const lc_falloff_names_249[];
 extern const char *const lc_extend_names[];        /* lc_extend */
+extern const char *const lc_lamp_type_names[];     /* lc_lamp_type */
 
 enum { LC_KEYS_MAX = 64 };
 

@@ -90,6 +90,49 @@ static bool parse_curve(lc_load_ctx *c, const lc_yaml_node *map, const char *pat
     return lc_get_bool(c, map, path, "use_clip", &curve->use_clip);
 }
 
+/* Every key of `map` must belong to the lamp's type (the table's masks). */
+static bool check_type_keys(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                            lc_lamp_type type)
+{
+    for (size_t i = 0; i < map->count; i++) {
+        const lc_yaml_node *k = map->items[2 * i];
+        bool own = false;
+        for (const lc_scene_key *f = lc_keys_lamp; f->name; f++)
+            own = own || (!strcmp(f->name, k->text) && (f->mask & (1u << type)));
+        if (!own) {
+            char p[LC_DIAG_PATH_MAX];
+            lc_path_key(p, path, k->text);
+            return lc_fail(c, k, p, "%s lamps have no %s", lc_lamp_type_name(type), k->text);
+        }
+    }
+    return true;
+}
+
+/* Two names of one DNA field (area: size / shadow_soft_size, shadow_ray_samples_x /
+ * shadow_ray_samples): giving both is ambiguous; the alias is read here. */
+static bool read_alias(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                       const char *name, const char *alias, bool is_int, void *out)
+{
+    const lc_yaml_node *na = lc_yaml_get(map, alias);
+    if (!na)
+        return true;
+    char p[LC_DIAG_PATH_MAX];
+    lc_path_key(p, path, alias);
+    if (lc_yaml_get(map, name))
+        return lc_fail(c, na, p, "expected either %s or %s (the same setting); got both", name, alias);
+    return is_int ? lc_get_int(c, map, path, alias, 1, 16, out)
+                  : lc_get_float(c, map, path, alias, (lc_range){0, 100, false, false}, out);
+}
+
+/* A named enum value that the lamp's type does not have. */
+static bool type_value_error(lc_load_ctx *c, const lc_yaml_node *map, const char *path,
+                             const char *key, lc_lamp_type type, const char *why)
+{
+    char p[LC_DIAG_PATH_MAX];
+    lc_path_key(p, path, key);
+    return lc_fail(c, lc_yaml_get(map, key), p, "%s lamps have no %s", lc_lamp_type_name(type), why);
+}
+
 bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc_lamp *lamp)
 {
     if (!lc_check_key_table(c, map, path, lc_keys_lamp, ~0u))
@@ -99,7 +142,27 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
     if (!l)
         return lc_fail_nomem(c, map, path);
     *l = *lamp;
-    bool ok = lc_get_keys(c, map, path, lc_keys_lamp, ~0u, l);
+    int type = (int)l->type;
+    bool ok = lc_get_enum(c, map, path, "type", lc_lamp_type_names, &type) &&
+              check_type_keys(c, map, path, (lc_lamp_type)type);
+    if (ok && (lc_lamp_type)type != l->type) {
+        /* A new spot has buffer shadows on (mode = LA_SHAD_BUF, inert for the other types). */
+        if (type == LC_LAMP_SPOT && l->shadow_method == LC_SHADOW_NONE)
+            l->shadow_method = LC_SHADOW_BUFFER;
+        else if (type != LC_LAMP_SPOT && l->shadow_method == LC_SHADOW_BUFFER)
+            l->shadow_method = LC_SHADOW_NONE;
+        l->type = (lc_lamp_type)type;
+    }
+    ok = ok && lc_get_keys(c, map, path, lc_keys_lamp, 1u << type, l);
+    if (ok && type == LC_LAMP_AREA)
+        ok = read_alias(c, map, path, "size", "shadow_soft_size", false, &l->shadow_soft_size) &&
+             read_alias(c, map, path, "shadow_ray_samples_x", "shadow_ray_samples", true, &l->shadow_ray_samples);
+    if (ok && type != LC_LAMP_SPOT && l->shadow_method == LC_SHADOW_BUFFER)
+        ok = type_value_error(c, map, path, "shadow_method", (lc_lamp_type)type,
+                              "BUFFER_SHADOW (only SPOT lamps have shadow buffers); expected NOSHADOW or RAY_SHADOW");
+    if (ok && type != LC_LAMP_AREA && l->shadow_ray_sample_method == LC_SHADOW_CONSTANT_JITTERED)
+        ok = type_value_error(c, map, path, "shadow_ray_sample_method", (lc_lamp_type)type,
+                              "CONSTANT_JITTERED (AREA lamps only); expected ADAPTIVE_QMC or CONSTANT_QMC");
     if (ok && l->falloff_type == LC_FALLOFF_INVERSE_COEFFICIENTS && c->compat == LC_COMPAT_249) {
         char p[LC_DIAG_PATH_MAX];
         lc_path_key(p, path, "falloff_type");

@@ -388,6 +388,10 @@ static bool own_curve(writer *w, const lc_scene_key *f, const void *base)
 static bool own_lamp(writer *w, const lc_scene_key *f, const void *base)
 {
     const lc_lamp *lamp = base;
+    /* An area lamp's shadow_soft_size / shadow_ray_samples: written as size / _x. */
+    if (lamp->type == LC_LAMP_AREA &&
+        (!strcmp(f->name, "shadow_soft_size") || !strcmp(f->name, "shadow_ray_samples")))
+        return true;
     if (!strcmp(f->name, "falloff_curve")) {
         key(&w->e, f->name);
         begin(&w->e, true, false);
@@ -498,7 +502,7 @@ static bool own_object(writer *w, const lc_scene_key *f, const void *base)
     } else if (!strcmp(f->name, "lamp")) {
         key(e, f->name);
         begin(e, true, false);
-        write_fields(w, lc_keys_lamp, ~0u, &o->lamp, own_lamp);
+        write_fields(w, lc_keys_lamp, 1u << o->lamp.type, &o->lamp, own_lamp);
         end(e);
     } else {
         return unknown_own(w, f);

@@ -95,7 +95,11 @@ static const section sections[] = {
     {"materials.M.", lc_keys_material, ~0u},
     {"objects.Box.", lc_keys_object, 1u << LC_OBJECT_MESH},
     {"objects.Lamp.", lc_keys_object, 1u << LC_OBJECT_LAMP},
-    {"objects.Lamp.lamp.", lc_keys_lamp, ~0u},
+    {"objects.Lamp.lamp.", lc_keys_lamp, 1u << LC_LAMP_POINT},
+    {"objects.Spot.lamp.", lc_keys_lamp, 1u << LC_LAMP_SPOT},
+    {"objects.Sun.lamp.", lc_keys_lamp, 1u << LC_LAMP_SUN},
+    {"objects.Hemi.lamp.", lc_keys_lamp, 1u << LC_LAMP_HEMI},
+    {"objects.Area.lamp.", lc_keys_lamp, 1u << LC_LAMP_AREA},
 };
 enum { SECTION_COUNT = sizeof sections / sizeof sections[0] };
 
@@ -108,7 +112,7 @@ static const void *section_base(const lc_scene *s, int i)
     case 3: return &s->materials[0];
     case 4: return &s->objects[0];
     case 5: return &s->objects[1];
-    default: return &s->objects[1].lamp;
+    default: return &s->objects[i - 5].lamp; /* Lamp, Spot, Sun, Hemi, Area */
     }
 }
 
@@ -180,6 +184,11 @@ static void random_field(trial *t, int si, const lc_scene_key *f)
         while (f->names[n])
             n++;
         int i = (int)(next_u32() % (uint32_t)n);
+        /* BUFFER_SHADOW is for spots only, CONSTANT_JITTERED for area lamps only. */
+        unsigned type_bit = sections[si].mask;
+        while ((!strcmp(f->names[i], "BUFFER_SHADOW") && type_bit != 1u << LC_LAMP_SPOT) ||
+               (!strcmp(f->names[i], "CONSTANT_JITTERED") && type_bit != 1u << LC_LAMP_AREA))
+            i = (int)(next_u32() % (uint32_t)n);
         int v = f->values ? f->values[i] : i;
         snprintf(value, sizeof value, "%s", f->names[i]);
         memcpy(e->bytes, &v, sizeof v);
@@ -216,7 +225,11 @@ static const char base_scene[] =
     "    type: MESH\n"
     "    material: M\n"
     "    mesh: {vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces: [[0, 1, 2]]}\n"
-    "  - {name: Lamp, type: LAMP}\n";
+    "  - {name: Lamp, type: LAMP}\n"
+    "  - {name: Spot, type: LAMP, lamp: {type: SPOT}}\n"
+    "  - {name: Sun, type: LAMP, lamp: {type: SUN}}\n"
+    "  - {name: Hemi, type: LAMP, lamp: {type: HEMI}}\n"
+    "  - {name: Area, type: LAMP, lamp: {type: AREA}}\n";
 
 static void random_trial(trial *t)
 {
@@ -228,6 +241,9 @@ static void random_trial(trial *t)
             /* clip_start < clip_end and a frame of at most 2^28 pixels are checked on the
              * whole: keep those keys within bounds that always hold. */
             if (!strcmp(f->name, "clip_start") || !strcmp(f->name, "clip_end"))
+                continue;
+            /* Each lamp keeps its type: the keys it accepts depend on it. */
+            if (sections[si].fields == lc_keys_lamp && !strcmp(f->name, "type"))
                 continue;
             random_field(t, si, f);
         }
