@@ -80,7 +80,7 @@ function(lc_module name)
   target_link_libraries(lc_${name} PUBLIC ${M_DEPS} m)
 endfunction()
 
-set(LC_MODULES core qmc lamp shade geom accel scene io render)
+set(LC_MODULES core qmc lamp shade geom accel blend scene io render)
 set(LC_PRESENT_MODULES)
 foreach(m ${LC_MODULES})
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages Lucerna needs to build and test, if any is missing.
 # As root it runs apt-get; otherwise it prints the exact command to run.
 set -eu
-PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
+PACKAGES="build-essential cmake pkg-config libfyaml-dev zlib1g-dev libzstd-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # clang and its runtime (libFuzzer, sanitizers) build the fuzz targets of tests/fuzz/run.sh.
 PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 missing=""

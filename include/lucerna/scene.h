@@ -37,6 +37,20 @@ typedef struct lc_scene lc_scene;
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag);
 
+/* As lc_scene_load; a .blend file (recognised by its bytes, docs/blend.md) gives its scene
+ * named `blend_scene`, or its current scene when that is NULL. A YAML scene with a
+ * non-NULL `blend_scene` is an error. */
+lc_status lc_scene_load_named(const char *path, const char *blend_scene,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag);
+
+/* For a scene read from a .blend: a line saying which Blender version, pointer size, byte
+ * order and compression the file has and which scene was read; NULL for a YAML scene. */
+const char *lc_scene_source(const lc_scene *scene);
+/* What the .blend reader skipped or changed, one line each (none for a YAML scene). */
+int lc_scene_warning_count(const lc_scene *scene);
+const char *lc_scene_warning(const lc_scene *scene, int index);
+
 /* As lc_scene_load from NUL-terminated text; `name_for_diags` is the file name errors cite
  * and the base of relative mesh file paths (its folder; the current folder if it has no
  * '/'). */

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blend/blend.h"
 #include "core/diag.h"
 #include "scene/scene.h"
 #include "scene/values.h"
@@ -706,6 +707,10 @@ void lc_scene_destroy(lc_scene *s)
         free(o->mesh.file);
     }
     free(s->objects);
+    for (int i = 0; i < s->warning_count; i++)
+        free(s->warnings[i]);
+    free(s->warnings);
+    free(s->source);
     free(s->file);
     free(s->folder);
     free(s);
@@ -777,16 +782,32 @@ static lc_status cite_set_position(lc_status st, lc_diag *diag)
     return st;
 }
 
-static lc_status load(const char *data, size_t size, const char *name, const char *const *sets,
-                      int set_count, lc_scene **out, lc_diag *diag)
+static lc_status load(const char *data, size_t size, const char *name, const char *blend_scene,
+                      const char *const *sets, int set_count, lc_scene **out, lc_diag *diag)
 {
     lc_yaml_node *root = NULL;
-    lc_status st = lc_yaml_parse(data, size, name, &root, diag);
-    if (st != LC_OK)
+    lc_blend_doc doc = {0};
+    /* A .blend is recognised by its bytes and read into the same document (docs/blend.md). */
+    bool blend = lc_blend_detect(data, size);
+    lc_status st;
+    if (blend) {
+        st = lc_blend_read(data, size, name, blend_scene, &doc, diag);
+        root = doc.root;
+        doc.root = NULL;
+    } else if (blend_scene) {
+        st = lc_diag_set(diag, LC_ERROR_INVALID, name, 0, 0, "",
+                         "--scene %s: only a .blend file has scenes to choose from", blend_scene);
+    } else {
+        st = lc_yaml_parse(data, size, name, &root, diag);
+    }
+    if (st != LC_OK) {
+        lc_blend_doc_free(&doc);
         return st;
+    }
     set_name *names = NULL;
     if (set_count > 0 && !(names = calloc((size_t)set_count, sizeof *names))) {
         lc_yaml_free(root);
+        lc_blend_doc_free(&doc);
         return lc_diag_set(diag, LC_ERROR_NOMEM, name, 0, 0, "", "out of memory");
     }
     for (int i = 0; i < set_count && st == LC_OK; i++) {
@@ -797,7 +818,16 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
         lc_load_ctx c = {diag, name, LC_COMPAT_249, LC_OK};
         st = build(&c, root, name, out);
     }
+    if (st == LC_OK && blend) {
+        (*out)->source = doc.summary;
+        (*out)->warnings = doc.warnings;
+        (*out)->warning_count = doc.warning_count;
+        doc.summary = NULL;
+        doc.warnings = NULL;
+        doc.warning_count = 0;
+    }
     lc_yaml_free(root);
+    lc_blend_doc_free(&doc);
     free(names);
     return cite_set_position(st, diag);
 }
@@ -808,7 +838,7 @@ lc_status lc_scene_load_memory(const void *data, size_t size, const char *name_f
 {
     *out = NULL;
     const char *name = name_for_diags ? name_for_diags : "<string>";
-    return load(data, size, name, sets, set_count, out, diag);
+    return load(data, size, name, NULL, sets, set_count, out, diag);
 }
 
 lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
@@ -821,6 +851,13 @@ lc_status lc_scene_load_string(const char *text, const char *name_for_diags,
 
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag)
+{
+    return lc_scene_load_named(path, NULL, sets, set_count, out, diag);
+}
+
+lc_status lc_scene_load_named(const char *path, const char *blend_scene,
+                              const char *const *sets, int set_count, lc_scene **out,
+                              lc_diag *diag)
 {
     *out = NULL;
     errno = 0;
@@ -860,7 +897,7 @@ lc_status lc_scene_load(const char *path, const char *const *sets, int set_count
     if (!data)
         return lc_diag_set(diag, LC_ERROR_NOMEM, path, 0, 0, "", "out of memory");
     if (st == LC_OK)
-        st = load(data, size, path, sets, set_count, out, diag);
+        st = load(data, size, path, blend_scene, sets, set_count, out, diag);
     free(data);
     return st;
 }
@@ -923,4 +960,19 @@ const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name)
         if (scene->objects[i].type == LC_OBJECT_LAMP && !strcmp(scene->objects[i].name, name))
             return &scene->objects[i].lamp;
     return NULL;
+}
+
+const char *lc_scene_source(const lc_scene *scene)
+{
+    return scene->source;
+}
+
+int lc_scene_warning_count(const lc_scene *scene)
+{
+    return scene->warning_count;
+}
+
+const char *lc_scene_warning(const lc_scene *scene, int index)
+{
+    return index >= 0 && index < scene->warning_count ? scene->warnings[index] : NULL;
 }

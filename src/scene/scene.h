@@ -130,6 +130,10 @@ struct lc_scene {
     lc_material default_material;   /* for meshes without a material */
     int object_count;
     lc_object *objects;
+    /* A scene read from a .blend (docs/blend.md): what the file is, and what was skipped. */
+    char *source;                   /* NULL for a YAML scene */
+    char **warnings;
+    int warning_count;
 };
 
 #endif
