@@ -4,4 +4,6 @@
 int lc_cli_falloff(int argc, char **argv);
 int lc_cli_render(int argc, char **argv);
 int lc_cli_info(int argc, char **argv);
+typedef struct lc_scene lc_scene;
+void lc_cli_info_blend(const lc_scene *scene);
 #endif

@@ -22,6 +22,7 @@ static const char falloff_help[] =
     "variants, a preset) each adds the columns \"visibility (LABEL)\" and \"intensity (LABEL)\".\n"
     "\n"
     "  SCENE --lamp NAME   the lamp object NAME of a scene file; repeat --lamp for several\n"
+    "  --scene NAME        of a .blend SCENE, the scene NAME (default: the file's current one)\n"
     "  --compat V          without a scene: the default lamp of Blender 2.49 (default) or 2.79\n"
     "  --set KEY=VALUE     override a value; without a scene KEY is a lamp key\n"
     "                      (--set distance=10, --set falloff_type=INVERSE_SQUARE,\n"
@@ -293,7 +294,7 @@ static int preset_light_decays(const lc_lamp *base, falloff_curve *out)
 
 int lc_cli_falloff(int argc, char **argv)
 {
-    const char *scene_path = NULL, *compat_text = NULL, *at = NULL;
+    const char *blend_scene = NULL, *scene_path = NULL, *compat_text = NULL, *at = NULL;
     const char *from_text = NULL, *to_text = NULL, *steps_text = NULL;
     const char *plot_path = NULL, *size_text = NULL, *title_text = NULL, *preset = NULL;
     const char *sets[MAX_SETS], *lamp_names[MAX_LAMPS], *variant_args[MAX_VARIANTS];
@@ -315,6 +316,7 @@ int lc_cli_falloff(int argc, char **argv)
                             : !strcmp(a, "--plot-size") ? &size_text
                             : !strcmp(a, "--title")     ? &title_text
                             : !strcmp(a, "--preset")    ? &preset
+                            : !strcmp(a, "--scene")     ? &blend_scene
                                                         : NULL;
         /* Repeatable options: their list, its length and its limit. */
         const char **list = !strcmp(a, "--set")       ? sets
@@ -429,7 +431,7 @@ int lc_cli_falloff(int argc, char **argv)
     }
 
     if (scene_path) {
-        if (lc_scene_load(scene_path, sets, set_count, &scene, &diag) != LC_OK) {
+        if (lc_scene_load_named(scene_path, blend_scene, sets, set_count, &scene, &diag) != LC_OK) {
             status = print_diag(&diag);
             goto done;
         }

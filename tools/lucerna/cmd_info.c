@@ -10,10 +10,12 @@
 #include "lucerna/scene.h"
 
 static const char info_help[] =
-    "usage: lucerna info SCENE [--set KEY=VALUE]...\n"
+    "usage: lucerna info SCENE [--set KEY=VALUE]... [--scene NAME]\n"
     "\n"
     "Loads and validates SCENE, builds its meshes, and prints the output size, every object\n"
-    "with its triangle count, every lamp with its settings, and warnings.\n";
+    "with its triangle count, every lamp with its settings, and warnings. For a .blend file\n"
+    "also the Blender version, the camera, the materials and what the reader skipped;\n"
+    "--scene NAME picks one of its scenes (default: the file's current one).\n";
 
 enum { MAX_SETS = 256 };
 
@@ -46,7 +48,7 @@ static void print_lamp(const lc_lamp *l)
 
 int lc_cli_info(int argc, char **argv)
 {
-    const char *scene_path = NULL;
+    const char *scene_path = NULL, *blend_scene = NULL;
     const char *sets[MAX_SETS];
     int set_count = 0;
     for (int i = 1; i < argc; i++) {
@@ -60,6 +62,10 @@ int lc_cli_info(int argc, char **argv)
             if (set_count == MAX_SETS)
                 return lc_cli_usage_error("info", "at most %d --set options", MAX_SETS);
             sets[set_count++] = argv[++i];
+        } else if (!strcmp(argv[i], "--scene")) {
+            if (i + 1 >= argc)
+                return lc_cli_usage_error("info", "--scene needs a value");
+            blend_scene = argv[++i];
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             return lc_cli_usage_error("info", "unknown option \"%s\"", argv[i]);
         } else if (!scene_path) {
@@ -75,7 +81,7 @@ int lc_cli_info(int argc, char **argv)
     lc_diag_init(&diag);
     char buf[2048];
     lc_scene *scene = NULL;
-    if (lc_scene_load(scene_path, sets, set_count, &scene, &diag) != LC_OK) {
+    if (lc_scene_load_named(scene_path, blend_scene, sets, set_count, &scene, &diag) != LC_OK) {
         fprintf(stderr, "%s\n", lc_diag_format(&diag, buf, sizeof buf));
         return 2;
     }
@@ -95,6 +101,9 @@ int lc_cli_info(int argc, char **argv)
     lc_scene_output_size(scene, &w, &h);
     printf("scene %s\n  compat %s, output %d x %d\n", scene_path,
            lc_scene_compat(scene) == LC_COMPAT_279 ? "2.79" : "2.49", w, h);
+    if (lc_scene_source(scene))
+        printf("  %s\n", lc_scene_source(scene));
+    lc_cli_info_blend(scene);
     uint64_t total = 0;
     int lamps = 0;
     printf("objects (%d):\n", n);
@@ -115,6 +124,8 @@ int lc_cli_info(int argc, char **argv)
         printf("warning: the scene has no lamp: only ambient light and emission will show\n");
     if (total == 0)
         printf("warning: the scene has no geometry: the image will be the sky\n");
+    for (int i = 0; i < lc_scene_warning_count(scene); i++)
+        printf("warning: %s\n", lc_scene_warning(scene, i));
     free(tris);
     lc_scene_destroy(scene);
     return 0;

@@ -14,7 +14,7 @@
 #include "lucerna/scene.h"
 
 static const char render_help[] =
-    "usage: lucerna render SCENE [-o OUT] [--depth 8|16] [--set KEY=VALUE]... [--threads N]\n"
+    "usage: lucerna render SCENE [-o OUT] [--depth 8|16] [--set KEY=VALUE]... [--scene NAME] [--threads N]\n"
     "                      [--region X0 Y0 X1 Y1] [--progress auto|bar|lines|none] [--stats FILE|-]\n"
     "                      [--save-partial]\n"
     "\n"
@@ -23,6 +23,7 @@ static const char render_help[] =
     "  -o OUT            .png (8-bit RGB, or 16 with --depth 16), .exr (32-bit float RGBA),\n"
     "                    .pfm (linear float RGB); default <scene stem>.png here\n"
     "  --set KEY=VALUE   override a scene value: objects.Lamp.lamp.distance=100\n"
+    "  --scene NAME      of a .blend file, render the scene NAME (default: the file's current one)\n"
     "  --threads N       render threads, 0 = all cores (default: render.threads)\n"
     "  --region X0 Y0 X1 Y1  only these pixels (top-left origin, X1 Y1 exclusive)\n"
     "  --progress MODE   auto (a bar on a terminal), bar, lines (one line per 10 %), none\n"
@@ -147,7 +148,7 @@ static int print_diag(const lc_diag *diag)
 int lc_cli_render(int argc, char **argv)
 {
     double t0 = now_seconds();
-    const char *scene_path = NULL, *out_path = NULL, *stats_path = NULL, *progress_text = "auto";
+    const char *blend_scene = NULL, *scene_path = NULL, *out_path = NULL, *stats_path = NULL, *progress_text = "auto";
     const char *sets[MAX_SETS];
     int set_count = 0;
     long depth = 8, threads = -1;
@@ -179,7 +180,7 @@ int lc_cli_render(int argc, char **argv)
             continue;
         }
         bool takes_value = !strcmp(a, "-o") || !strcmp(a, "--depth") || !strcmp(a, "--set") ||
-                           !strcmp(a, "--threads") || !strcmp(a, "--progress") || !strcmp(a, "--stats");
+                           !strcmp(a, "--scene") || !strcmp(a, "--threads") || !strcmp(a, "--progress") || !strcmp(a, "--stats");
         if (takes_value && !next)
             return lc_cli_usage_error("render", "%s needs a value", a);
         if (!strcmp(a, "-o")) {
@@ -191,6 +192,8 @@ int lc_cli_render(int argc, char **argv)
             if (set_count == MAX_SETS)
                 return lc_cli_usage_error("render", "at most %d --set options", MAX_SETS);
             sets[set_count++] = next;
+        } else if (!strcmp(a, "--scene")) {
+            blend_scene = next;
         } else if (!strcmp(a, "--threads")) {
             if (!lc_cli_parse_int(next, "--threads", 0, 1024, &threads))
                 return 2;
@@ -236,7 +239,7 @@ int lc_cli_render(int argc, char **argv)
     lc_diag diag;
     lc_diag_init(&diag);
     lc_scene *scene = NULL;
-    if (lc_scene_load(scene_path, sets, set_count, &scene, &diag) != LC_OK) {
+    if (lc_scene_load_named(scene_path, blend_scene, sets, set_count, &scene, &diag) != LC_OK) {
         free(default_out);
         return print_diag(&diag);
     }

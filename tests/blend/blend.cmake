@@ -1,0 +1,9 @@
+# The .blend reader: fixtures, field-by-field lamp variants, bad input (docs/blend.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LC_TEST_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LC_TEST_ZLIB REQUIRED IMPORTED_TARGET zlib)
+lc_test(blend blend/test_blend.c blend lc_scene lc_blend lc_render PkgConfig::LC_TEST_ZSTD PkgConfig::LC_TEST_ZLIB)
+# blendpatch IN OUT STRUCT FIELD VALUE [INDEX [NTH]]: rewrites one field by SDNA name.
+add_executable(blendpatch ${CMAKE_CURRENT_LIST_DIR}/blendpatch.c)
+target_include_directories(blendpatch PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(blendpatch PRIVATE lc_blend lc_scene)
