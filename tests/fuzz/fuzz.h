@@ -25,6 +25,9 @@ int lc_fuzz_set(const uint8_t *data, size_t size);
 int lc_fuzz_mesh(const uint8_t *data, size_t size);
 const char *lc_fuzz_mesh_extension(uint8_t first_byte);
 
+/* The bytes as a .blend file: lc_fuzz_scene's contracts, then the meshes' triangle counts. */
+int lc_fuzz_blend(const uint8_t *data, size_t size);
+
 /* Reports a broken contract and aborts. */
 static inline void lc_fuzz_violation(const char *target, const char *what)
 {

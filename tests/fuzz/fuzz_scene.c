@@ -65,7 +65,8 @@ int lc_fuzz_scene(const uint8_t *data, size_t size)
     return (int)st;
 }
 
-#ifdef LC_FUZZ_MAIN
+/* fuzz_blend links this file for lc_fuzz_scene and has its own entry. */
+#if defined(LC_FUZZ_MAIN) && !defined(LC_FUZZ_BLEND)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     lc_fuzz_scene(data, size);

@@ -26,7 +26,7 @@ flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefin
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_FLAGS="$flags" -DLC_FUZZ=ON >"$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
-cmake --build "$build" --target fuzz_scene fuzz_set fuzz_mesh -j "${JOBS:-2}" >"$build/build.log" 2>&1 ||
+cmake --build "$build" --target fuzz_scene fuzz_set fuzz_mesh fuzz_blend -j "${JOBS:-2}" >"$build/build.log" 2>&1 ||
   { cat "$build/build.log" >&2; exit 1; }
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1
@@ -35,7 +35,8 @@ export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0
 mkdir -p "$build/artifacts"
 failed=""
 # target kind max_len dictionary
-for spec in "scene 16384 scene.dict" "set 4096 scene.dict" "mesh 16384 mesh.dict"; do
+for spec in "scene 16384 scene.dict" "set 4096 scene.dict" "mesh 16384 mesh.dict" \
+            "blend 1048576 blend.dict"; do
   set -- $spec
   kind=$1
   mkdir -p "$build/corpus/$kind"
@@ -57,8 +58,8 @@ done
 nfailed=$(echo $failed | wc -w)
 if [ -n "$failed" ]; then
   echo "fuzz: failed:$failed (inputs in $build/artifacts/)" >&2
-  echo "fuzz: $((3 - nfailed)) passed, $nfailed failed"
+  echo "fuzz: $((4 - nfailed)) passed, $nfailed failed"
   exit 1
 fi
 echo "fuzz: no crash, timeout or leak in $seconds s per target"
-echo "fuzz: 3 passed, 0 failed"
+echo "fuzz: 4 passed, 0 failed"

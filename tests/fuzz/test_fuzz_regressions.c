@@ -18,7 +18,8 @@ static const struct kind {
     const char *name;
     entry_fn entry;
     int min_seeds;
-} kinds[] = {{"scene", lc_fuzz_scene, 8}, {"set", lc_fuzz_set, 6}, {"mesh", lc_fuzz_mesh, 8}};
+} kinds[] = {{"scene", lc_fuzz_scene, 8}, {"set", lc_fuzz_set, 6}, {"mesh", lc_fuzz_mesh, 8},
+               {"blend", lc_fuzz_blend, 4}};
 
 static int compare_names(const void *a, const void *b)
 {
