@@ -7,3 +7,7 @@ lc_test(blend blend/test_blend.c blend lc_scene lc_blend lc_render PkgConfig::LC
 add_executable(blendpatch ${CMAKE_CURRENT_LIST_DIR}/blendpatch.c)
 target_include_directories(blendpatch PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(blendpatch PRIVATE lc_blend lc_scene)
+# bi_compare A B: mean / max difference of two images (docs/blend.md, comparison with BI).
+add_executable(bi_compare ${CMAKE_CURRENT_LIST_DIR}/bi_compare.c)
+target_include_directories(bi_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bi_compare PRIVATE lc_io)
