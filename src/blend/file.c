@@ -184,7 +184,7 @@ static lc_status parse_blocks(lc_blend_file *bf)
             (void)tmp;
             return lc_diag_set(bf->diag, LC_ERROR_INVALID, bf->name, 0, 0, "",
                                "%s block #%zu at file offset %zu: its length %lld runs past the "
-                               "end of the file (%zu bytes remain)", b.code, idx, at,
+                               "end of the file (%zu bytes remain): truncated or damaged", b.code, idx, at,
                                len == UINT64_MAX ? -1LL : (long long)len, bf->size - b.data);
         }
         b.len = (size_t)len;

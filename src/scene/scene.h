@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The owning scene model the renderer reads (scene-format.md §3–§7): plain structs, filled
  * with defaults of the scene's compat and validated by the loader. Lengths in Blender units,
  * angles in radians, colours linear. */
@@ -44,6 +45,7 @@ typedef struct lc_render_settings {
     float dither_intensity;         /* 0 … 2 */
     uint32_t seed;
     int threads;                    /* 0 = all cores */
+    int shadow_culling;             /* 0 ON, 1 OFF, 2 VERIFY (render.shadow_culling) */
 } lc_render_settings;
 
 typedef struct lc_world {
@@ -130,10 +132,22 @@ struct lc_scene {
     lc_material default_material;   /* for meshes without a material */
     int object_count;
     lc_object *objects;
+    /* The text and the --set options the scene was built from (src/scene/edit.c rebuilds it
+     * with one more for lc_scene_set_*); source is NULL for a scene not loaded from text. */
+    char *source;
+    size_t source_size;
+    char **sets;
+    int set_count;
     /* A scene read from a .blend (docs/blend.md): what the file is, and what was skipped. */
-    char *source;                   /* NULL for a YAML scene */
+    char *blend_summary;            /* NULL for a YAML scene */
     char **warnings;
     int warning_count;
 };
+
+/* Keeps a copy of the text and sets a scene was built from in it (edit.c); LC_ERROR_NOMEM. */
+lc_status lc_scene_keep_source(lc_scene *scene, const char *data, size_t size,
+                               const char *const *sets, int set_count, lc_diag *diag);
+/* Frees what lc_scene_keep_source kept. */
+void lc_scene_free_source(lc_scene *scene);
 
 #endif
