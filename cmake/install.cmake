@@ -57,7 +57,7 @@ add_custom_command(OUTPUT ${LC_STATIC_LIB}
 add_custom_target(lucerna_static ALL DEPENDS ${LC_STATIC_LIB})
 
 # What a static link needs beyond liblucerna.a (lucerna.pc's *.private, the CMake package).
-set(LC_PC_REQUIRES_PRIVATE "libfyaml libpng OpenEXR")
+set(LC_PC_REQUIRES_PRIVATE "libfyaml libpng OpenEXR libzstd zlib")
 set(LC_PC_LIBS_PRIVATE "-lembree3 -pthread -ldl -lm")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/lucerna.pc.in ${CMAKE_BINARY_DIR}/lucerna.pc @ONLY)
 

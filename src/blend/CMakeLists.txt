@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The .blend reader (docs/blend.md): zlib for gzip-compressed files (2.4x–2.9x), libzstd for
 # zstd-compressed ones (3.0+). It builds scene/tree.h documents, so it links lc_scene's tree
 # (a static-library cycle CMake resolves by repeating the pair at link time).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A .blend file as a Lucerna scene document (docs/blend.md): the same YAML tree the YAML
  * loader validates (scene/tree.h), so --set, validation, defaults and errors are one code
  * path. Node positions are replaced by a label naming the block (code, index, file offset)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* .blend containers: the raw file, gzip (2.4x–2.9x "Compress File") and zstd (3.0+, frames
  * plus a skippable seek table that a streaming decoder passes over). The whole stream is
  * inflated into memory, never past `cap` bytes: a larger result is refused as a
@@ -38,11 +39,18 @@ static int grow(uint8_t **buf, size_t *capacity, size_t need, size_t cap)
     return 1;
 }
 
-static lc_status bomb(const char *file, size_t cap, lc_diag *diag)
+/* Room for `step` more bytes after `used` (fewer at the cap); a full buffer at the cap is a
+ * decompression bomb. */
+static lc_status room(uint8_t **buf, size_t *capacity, size_t used, size_t step, size_t cap,
+                      const char *file, lc_diag *diag)
 {
-    return lc_diag_set(diag, LC_ERROR_INVALID, file, 0, 0, "",
-                       "the decompressed file would exceed %zu MiB (a decompression bomb?); "
-                       "refused", cap >> 20);
+    if (grow(buf, capacity, used + step > cap ? cap : used + step, cap) < 0)
+        return lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
+    if (used == *capacity)
+        return lc_diag_set(diag, LC_ERROR_INVALID, file, 0, 0, "",
+                           "the decompressed file would exceed %zu MiB (a decompression bomb?); "
+                           "refused", cap >> 20);
+    return LC_OK;
 }
 
 static lc_status inflate_gzip(const uint8_t *in, size_t size, size_t cap, const char *file,
@@ -62,15 +70,8 @@ static lc_status inflate_gzip(const uint8_t *in, size_t size, size_t cap, const 
             z.avail_in = left > (1u << 30) ? 1u << 30 : (uInt)left;
             left -= z.avail_in;
         }
-        int g = grow(&buf, &capacity, used + (1 << 16) > cap ? cap : used + (1 << 16), cap);
-        if (g < 0) {
-            st = lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
+        if ((st = room(&buf, &capacity, used, 1 << 16, cap, file, diag)) != LC_OK)
             break;
-        }
-        if (used == capacity) {
-            st = bomb(file, cap, diag);
-            break;
-        }
         z.next_out = buf + used;
         z.avail_out = (uInt)(capacity - used > (1u << 30) ? 1u << 30 : capacity - used);
         uInt before = z.avail_out;
@@ -113,15 +114,8 @@ static lc_status inflate_zstd(const uint8_t *in, size_t size, size_t cap, const 
     lc_status st = LC_OK;
     ZSTD_inBuffer ib = {in, size, 0};
     while (ib.pos < ib.size || last != 0) {
-        int g = grow(&buf, &capacity, used + (1 << 17) > cap ? cap : used + (1 << 17), cap);
-        if (g < 0) {
-            st = lc_diag_set(diag, LC_ERROR_NOMEM, file, 0, 0, "", "out of memory");
+        if ((st = room(&buf, &capacity, used, 1 << 17, cap, file, diag)) != LC_OK)
             break;
-        }
-        if (used == capacity) {
-            st = bomb(file, cap, diag);
-            break;
-        }
         ZSTD_outBuffer ob = {buf + used, capacity - used, 0};
         size_t before_in = ib.pos;
         last = ZSTD_decompressStream(z, &ob, &ib);

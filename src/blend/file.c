@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The .blend header, block list, old-pointer map and SDNA catalogue (blend-format.md §1–§2).
  * Every number taken from the file is checked before it is used as a size, an index or an
  * offset; the block list and the catalogue are validated once, here, so that the scene

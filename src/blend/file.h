@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The .blend container and catalogue (docs/blend.md): decompression (raw, gzip, zstd) with
  * a size cap, the file header, the block list, the old-pointer map and the SDNA, with
  * fields looked up by name once per struct. Nothing read from the file is trusted: every

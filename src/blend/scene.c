@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The mapping from a parsed .blend (file.c) to a Lucerna scene document: the scene, its
  * render settings, world, camera, materials, meshes and lamps, with Blender's versioning
  * rules applied where a field is missing or changed meaning (docs/blend.md has the table
@@ -353,31 +354,34 @@ static const char *material(ctx *c, uint64_t ptr)
         ss = 0;
     }
     put_enum(c, map, "diffuse_shader", diffuse_names[ds]);
-    if (ds == 1)
-        put_num(c, map, "roughness", getd(c, m, "roughness", 0.5));
-    if (ds == 2) {
-        put_num(c, map, "diffuse_toon_size", geti(c, m, "param", 0, 0.5));
-        put_num(c, map, "diffuse_toon_smooth", geti(c, m, "param", 1, 0.1));
-    }
-    if (ds == 3)
-        put_num(c, map, "darkness", getd(c, m, "darkness", 1));
-    if (ds == 4) {
-        put_num(c, map, "diffuse_fresnel", geti(c, m, "param", 1, 0.1));
-        put_num(c, map, "diffuse_fresnel_factor", geti(c, m, "param", 0, 0.5));
-    }
     float spec[3] = {(float)getd(c, m, "specr", 1), (float)getd(c, m, "specg", 1), (float)getd(c, m, "specb", 1)};
     put_vec(c, map, "specular_color", spec, 3);
     put_num(c, map, "specular_intensity", getd(c, m, "spec", 0.5));
     put_int(c, map, "specular_hardness", (long long)getd(c, m, "har", 50));
     put_enum(c, map, "specular_shader", specular_names[ss]);
-    if (ss == 2)
-        put_num(c, map, "specular_ior", getd(c, m, "refrac", 4));
-    if (ss == 3) {
-        put_num(c, map, "specular_toon_size", geti(c, m, "param", 2, 0.5));
-        put_num(c, map, "specular_toon_smooth", geti(c, m, "param", 3, 0.1));
-    }
-    if (ss == 4)
-        put_num(c, map, "specular_slope", getd(c, m, "rms", 0.1));
+    /* The keys of the shaders in use only (param[] means something else for each). */
+    static const struct {
+        bool specular;
+        int shader;
+        const char *key, *field;
+        uint32_t index;
+        double fallback;
+    } shader_keys[] = {
+        {false, 1, "roughness", "roughness", 0, 0.5},
+        {false, 2, "diffuse_toon_size", "param", 0, 0.5},
+        {false, 2, "diffuse_toon_smooth", "param", 1, 0.1},
+        {false, 3, "darkness", "darkness", 0, 1},
+        {false, 4, "diffuse_fresnel", "param", 1, 0.1},
+        {false, 4, "diffuse_fresnel_factor", "param", 0, 0.5},
+        {true, 2, "specular_ior", "refrac", 0, 4},
+        {true, 3, "specular_toon_size", "param", 2, 0.5},
+        {true, 3, "specular_toon_smooth", "param", 3, 0.1},
+        {true, 4, "specular_slope", "rms", 0, 0.1},
+    };
+    for (size_t i = 0; i < sizeof shader_keys / sizeof *shader_keys; i++)
+        if ((shader_keys[i].specular ? ss : ds) == shader_keys[i].shader)
+            put_num(c, map, shader_keys[i].key,
+                    geti(c, m, shader_keys[i].field, shader_keys[i].index, shader_keys[i].fallback));
     put_num(c, map, "ambient", getd(c, m, "amb", c->compat == 249 ? 0.5 : 1));
     put_num(c, map, "emit", getd(c, m, "emit", 0));
     int mode = (int)getd(c, m, "mode", 0);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* bi_compare A.exr B.exr: the mean and the largest absolute difference of the RGB channels
  * of two images of the same size, and the share of pixels differing by more than 1/255 —
  * the numbers of docs/blend.md's comparison with BI 2.79 (tests/blend/bi_compare.sh). */

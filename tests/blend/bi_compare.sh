@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Renders each .blend that has a BI 2.79 reference in SHARED/public-bi279/ at 25 % (as the
 # references were made) to EXR and compares: the numbers of docs/blend.md. Needs the shared
 # data folder (not part of a clone): tests/blend/bi_compare.sh ../shared/data/blend

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The .blend reader: fixtures, field-by-field lamp variants, bad input (docs/blend.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LC_TEST_ZSTD REQUIRED IMPORTED_TARGET libzstd)
@@ -11,3 +12,7 @@ target_link_libraries(blendpatch PRIVATE lc_blend lc_scene)
 add_executable(bi_compare ${CMAKE_CURRENT_LIST_DIR}/bi_compare.c)
 target_include_directories(bi_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bi_compare PRIVATE lc_io)
+# Rendering a .blend equals rendering `lucerna convert`'s output of it, for every fixture.
+add_test(NAME blend_convert COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/test_convert.sh)
+set_tests_properties(blend_convert PROPERTIES LABELS blend TIMEOUT 600
+  ENVIRONMENT "LC_SOURCE_DIR=${PROJECT_SOURCE_DIR};LC_CLI=$<TARGET_FILE:lucerna_cli>")

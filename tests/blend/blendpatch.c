@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* blendpatch IN OUT STRUCT FIELD VALUE [INDEX [NTH]]: rewrites one field of an uncompressed
  * .blend by SDNA name (the NTH block of STRUCT, default the first), e.g.
  *     blendpatch in.blend out.blend Lamp falloff_type 3

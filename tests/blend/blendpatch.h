@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Rewrites one field of a decompressed .blend in memory, found by SDNA name: the first
  * block of struct STRUCT (or its `nth` block), field PATH ("mode", "r.xsch", "cm.totpoint"),
  * array entry `index`, to `value` in the field's own type and the file's byte order. Used by

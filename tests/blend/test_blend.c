@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The .blend reader (docs/blend.md): every fixture in tests/blend/data loads with the object,
  * lamp, material and triangle counts written here; field-by-field variants of
  * BlenderDefault_269 (made with blendpatch.h) arrive with the value and meaning of the same
@@ -13,6 +14,7 @@
 #include "check.h"
 #include "lucerna/render.h"
 #include "lucerna/scene.h"
+#include "scene/scene.h"
 
 static const char *dir;
 
@@ -147,6 +149,17 @@ static void test_fixtures(void)
             fprintf(stderr, "%s\n", fmt(&d));
         check_counts(fixtures[i].file, s, &fixtures[i]);
         lc_scene_destroy(s);
+    }
+    /* Area lamps are read but refused by the loader until the scene format has lamp types
+     * (docs/blend.md). */
+    {
+        char p[1024];
+        snprintf(p, sizeof p, "%s/tests/blend/data/AreaLight_269.blend", dir);
+        lc_scene *a = NULL;
+        lc_diag e;
+        lc_diag_init(&e);
+        CHECK(lc_scene_load(p, NULL, 0, &a, &e) == LC_ERROR_INVALID && !a);
+        CHECK_STR_CONTAINS(fmt(&e), "(lamp \"Bar\"): error: objects[1].lamp.shadow_ray_samples_x: unknown key");
     }
     /* The same file as zstd (3.0+'s container) gives the same scene. */
     size_t n;
@@ -495,6 +508,38 @@ static void test_bad_input(void)
 #undef FRESH
 }
 
+/* A non-planar quad stays one 4-corner face with the file's corner order (the renderer
+ * splits it along its first and third corners), not triangulated by the reader. */
+static void test_nonplanar_quad(void)
+{
+    size_t n;
+    uint8_t *b = raw("BlenderDefault_269.blend", &n);
+    /* Lift vertex 0 of the cube by 0.5: the three quads around it become non-planar. */
+    CHECK(lc_blendpatch_elem(b, n, "MVert", 0, 0, "co", 2, 1.5));
+    lc_diag d;
+    lc_scene *s = load_mem(b, n, NULL, &d);
+    CHECK(s != NULL);
+    const lc_object *cube = NULL;
+    for (int i = 0; s && i < s->object_count; i++)
+        if (!strcmp(s->objects[i].name, "Cube"))
+            cube = &s->objects[i];
+    CHECK(cube && cube->mesh.source == LC_MESH_INLINE && cube->mesh.face_count == 6);
+    int quads = 0, lifted = 0;
+    for (uint32_t f = 0; cube && f < cube->mesh.face_count; f++) {
+        uint32_t a = cube->mesh.face_starts[f], e = cube->mesh.face_starts[f + 1];
+        quads += e - a == 4;
+        for (uint32_t k = a; k < e; k++)
+            lifted += cube->mesh.positions[3 * cube->mesh.face_indices[k] + 2] > 1.2f;
+    }
+    CHECK(quads == 6);
+    CHECK(lifted == 3); /* the lifted corner is in three faces */
+    uint64_t tris[4] = {0};
+    CHECK(s && lc_render_triangle_counts(s, tris, &d) == LC_OK);
+    CHECK(s && tris[0] + tris[1] == 12);
+    lc_scene_destroy(s);
+    free(b);
+}
+
 int main(void)
 {
     dir = getenv("LC_SOURCE_DIR");
@@ -503,5 +548,6 @@ int main(void)
     test_fixtures();
     test_lamp_fields();
     test_bad_input();
+    test_nonplanar_quad();
     return lc_check_finish();
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz target: arbitrary bytes as a .blend file (seeds: raw .blend files, dictionary: block
  * codes and SDNA section tags). The load goes through lc_scene_load_memory, which detects
  * the .blend from its bytes, so every contract of fuzz_scene.c is checked on the result; the

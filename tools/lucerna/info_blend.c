@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* lucerna info: the camera and materials lines (printed for every scene, most useful for a
  * .blend, whose camera and materials come from the file). */
 #include <stdio.h>
