@@ -3,7 +3,7 @@
 # Installs the Debian 12 packages Lucerna needs to build and test, if any is missing.
 # As root it runs apt-get; otherwise it prints the exact command to run.
 set -eu
-PACKAGES="build-essential cmake pkg-config libfyaml-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
+PACKAGES="build-essential cmake pkg-config libfyaml-dev zlib1g-dev libzstd-dev libembree-dev libpng-dev libopenexr-dev libassimp-dev libcairo2-dev valgrind"
 # lucerna panel: libmicrohttpd; its browser tests: Debian's chromium, node and npm (playwright-core
 # from tests/panel/package-lock.json, installed below with `npm ci`; no browser download).
 PACKAGES="$PACKAGES libmicrohttpd-dev chromium"

@@ -23,10 +23,9 @@ void lc_scene_frame_range(const lc_scene *scene, int *start, int *end, int *step
 /* True when at least one F-Curve drives a value the renderer uses. */
 bool lc_scene_is_animated(const lc_scene *scene);
 
-/* What animation the loader ignored, one line each naming the channel (unsupported data paths,
- * drivers, F-Curve modifiers): "scene.yaml:12:9: warning: animation[0].fcurves[1]: …". */
-int lc_scene_warning_count(const lc_scene *scene);
-const char *lc_scene_warning(const lc_scene *scene, int index);
+/* What animation the loader ignored (unsupported data paths, drivers, F-Curve modifiers) is
+ * among the scene's warnings, one line each naming the channel: lc_scene_warning_count and
+ * lc_scene_warning in lucerna/scene.h. */
 
 /* Evaluates every F-Curve at `frame` and stores the values in the scene (objects, lamps,
  * materials, camera, world). A value outside its key's range (scene-format.md) is

@@ -44,6 +44,14 @@ typedef struct lc_scene lc_scene;
 lc_status lc_scene_load(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag);
 
+/* For a scene read from a .blend: a line saying which Blender version, pointer size, byte
+ * order and compression the file has and which scene was read; NULL for a YAML scene. */
+const char *lc_scene_source(const lc_scene *scene);
+/* What the loader skipped or changed, one line each: the .blend reader's (what a file has that
+ * Lucerna does not render) and the animation's ("scene.yaml:12:9: warning: animation[0]…
+ * drivers are not supported…"). What a lamp asks for that is not rendered: lc_scene_warnings. */
+int lc_scene_warning_count(const lc_scene *scene);
+const char *lc_scene_warning(const lc_scene *scene, int index);
 /* As lc_scene_load; a .blend file (recognised by its bytes, docs/blend.md) gives its scene
  * named `blend_scene`, or its current scene when that is NULL. A YAML scene with a
  * non-NULL `blend_scene` is an error. */

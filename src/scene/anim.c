@@ -322,14 +322,20 @@ bool lc_scene_is_animated(const lc_scene *s)
     return s->anim && s->anim->count > 0;
 }
 
-int lc_scene_warning_count(const lc_scene *s)
+bool lc_anim_take_warnings(lc_anim *a, char ***list, int *count)
 {
-    return s->anim ? s->anim->warning_count : 0;
-}
-
-const char *lc_scene_warning(const lc_scene *s, int index)
-{
-    return s->anim && index >= 0 && index < s->anim->warning_count ? s->anim->warnings[index] : NULL;
+    if (!a || a->warning_count == 0)
+        return true;
+    char **w = realloc(*list, (size_t)(*count + a->warning_count) * sizeof *w);
+    if (!w)
+        return false;
+    memcpy(w + *count, a->warnings, (size_t)a->warning_count * sizeof *w);
+    *list = w;
+    *count += a->warning_count;
+    free(a->warnings);
+    a->warnings = NULL;
+    a->warning_count = 0;
+    return true;
 }
 
 lc_status lc_scene_set_frame(lc_scene *s, int frame, lc_diag *diag)

@@ -17,5 +17,8 @@ void lc_frame_defaults(lc_render_settings *r);
  * s->anim and evaluates it at frame_current. */
 bool lc_parse_animation(lc_load_ctx *c, const lc_yaml_node *seq, lc_scene *s);
 void lc_anim_free(lc_anim *anim);
+/* Moves the warnings of `anim` (may be NULL) to the end of the scene's list; false on out of
+ * memory (nothing moved). */
+bool lc_anim_take_warnings(lc_anim *anim, char ***list, int *count);
 
 #endif

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blend/blend.h"
 #include "core/diag.h"
 #include "scene/anim.h"
 #include "scene/keys.h"
@@ -573,6 +574,10 @@ void lc_scene_destroy(lc_scene *s)
     }
     free(s->objects);
     lc_anim_free(s->anim);
+    for (int i = 0; i < s->warning_count; i++)
+        free(s->warnings[i]);
+    free(s->warnings);
+    free(s->blend_summary);
     free(s->file);
     free(s->folder);
     lc_scene_free_source(s);
@@ -650,17 +655,28 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
                       const char *const *sets, int set_count, lc_scene **out, lc_diag *diag)
 {
     lc_yaml_node *root = NULL;
+    lc_blend_doc doc = {0};
+    /* A .blend is recognised by its bytes and read into the same document (docs/blend.md). */
+    bool blend = lc_blend_detect(data, size);
     lc_status st;
-    if (blend_scene) /* .blend files are read by the blend branch's reader */
+    if (blend) {
+        st = lc_blend_read(data, size, name, blend_scene, &doc, diag);
+        root = doc.root;
+        doc.root = NULL;
+    } else if (blend_scene) {
         st = lc_diag_set(diag, LC_ERROR_INVALID, name, 0, 0, "",
                          "--scene %s: only a .blend file has scenes to choose from", blend_scene);
-    else
+    } else {
         st = lc_yaml_parse(data, size, name, &root, diag);
-    if (st != LC_OK)
+    }
+    if (st != LC_OK) {
+        lc_blend_doc_free(&doc);
         return st;
+    }
     set_name *names = NULL;
     if (set_count > 0 && !(names = calloc((size_t)set_count, sizeof *names))) {
         lc_yaml_free(root);
+        lc_blend_doc_free(&doc);
         return lc_diag_set(diag, LC_ERROR_NOMEM, name, 0, 0, "", "out of memory");
     }
     for (int i = 0; i < set_count && st == LC_OK; i++) {
@@ -675,7 +691,21 @@ static lc_status load(const char *data, size_t size, const char *name, const cha
         lc_scene_destroy(*out);
         *out = NULL;
     }
+    if (st == LC_OK && blend) {
+        (*out)->blend_summary = doc.summary;
+        (*out)->warnings = doc.warnings;
+        (*out)->warning_count = doc.warning_count;
+        doc.summary = NULL;
+        doc.warnings = NULL;
+        doc.warning_count = 0;
+    }
+    if (st == LC_OK && !lc_anim_take_warnings((*out)->anim, &(*out)->warnings, &(*out)->warning_count)) {
+        lc_scene_destroy(*out);
+        *out = NULL;
+        st = lc_diag_set(diag, LC_ERROR_NOMEM, name, 0, 0, "", "out of memory");
+    }
     lc_yaml_free(root);
+    lc_blend_doc_free(&doc);
     free(names);
     return cite_set_position(st, diag);
 }
@@ -831,4 +861,19 @@ const lc_lamp *lc_scene_find_lamp(const lc_scene *scene, const char *name)
         if (scene->objects[i].type == LC_OBJECT_LAMP && !strcmp(scene->objects[i].name, name))
             return &scene->objects[i].lamp;
     return NULL;
+}
+
+const char *lc_scene_source(const lc_scene *scene)
+{
+    return scene->blend_summary;
+}
+
+int lc_scene_warning_count(const lc_scene *scene)
+{
+    return scene->warning_count;
+}
+
+const char *lc_scene_warning(const lc_scene *scene, int index)
+{
+    return index >= 0 && index < scene->warning_count ? scene->warnings[index] : NULL;
 }

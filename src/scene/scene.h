@@ -142,6 +142,10 @@ struct lc_scene {
     char **sets;
     int set_count;
     lc_anim *anim;                  /* NULL without an `animation` section */
+    /* A scene read from a .blend (docs/blend.md): what the file is, and what was skipped. */
+    char *blend_summary;            /* NULL for a YAML scene */
+    char **warnings;
+    int warning_count;
 };
 
 /* Keeps a copy of the text and sets a scene was built from in it (edit.c); LC_ERROR_NOMEM. */

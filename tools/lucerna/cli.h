@@ -8,4 +8,6 @@ int lc_cli_info(int argc, char **argv);
 int lc_cli_convert(int argc, char **argv);
 int lc_cli_merge(int argc, char **argv);
 int lc_cli_panel(int argc, char **argv);
+typedef struct lc_scene lc_scene;
+void lc_cli_info_blend(const lc_scene *scene);
 #endif

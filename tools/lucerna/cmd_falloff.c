@@ -26,6 +26,7 @@ static const char falloff_help[] =
     "\n"
     "  SCENE --lamp NAME   the lamp object NAME of a scene file; repeat --lamp for several\n"
     "  --frame N           with SCENE: the lamps as animated at frame N\n"
+    "  --scene NAME        of a .blend SCENE, the scene NAME (default: the file's current one)\n"
     "  --compat V          without a scene: the default lamp of Blender 2.49 (default) or 2.79\n"
     "  --set KEY=VALUE     override a value; without a scene KEY is a lamp key\n"
     "                      (--set distance=10, --set falloff_type=INVERSE_SQUARE,\n"
@@ -300,7 +301,7 @@ static int preset_light_decays(const lc_lamp *base, falloff_curve *out)
 
 int lc_cli_falloff(int argc, char **argv)
 {
-    const char *scene_path = NULL, *compat_text = NULL, *at = NULL;
+    const char *blend_scene = NULL, *scene_path = NULL, *compat_text = NULL, *at = NULL;
     const char *from_text = NULL, *to_text = NULL, *steps_text = NULL;
     const char *plot_path = NULL, *size_text = NULL, *title_text = NULL, *preset = NULL;
     const char *angle_text = NULL;
@@ -326,6 +327,7 @@ int lc_cli_falloff(int argc, char **argv)
                             : !strcmp(a, "--preset")    ? &preset
                             : !strcmp(a, "--angle")     ? &angle_text
                             : !strcmp(a, "--frame")     ? &frame_text
+                            : !strcmp(a, "--scene")     ? &blend_scene
                                                         : NULL;
         /* Repeatable options: their list, its length and its limit. */
         const char **list = !strcmp(a, "--set")       ? sets
@@ -440,7 +442,7 @@ int lc_cli_falloff(int argc, char **argv)
     }
 
     if (scene_path) {
-        if (lc_scene_load(scene_path, sets, set_count, &scene, &diag) != LC_OK) {
+        if (lc_scene_load_named(scene_path, blend_scene, sets, set_count, &scene, &diag) != LC_OK) {
             status = print_diag(&diag);
             goto done;
         }

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 import common
 common.frame(filt='MITCHELL', osa=8)
 common.floor_sphere_box()
