@@ -167,7 +167,7 @@ static int enum_index(const lc_lamp_ui_field *f, const lc_lamp *lamp)
 {
     int v;
     memcpy(&v, (const char *)lamp + f->offset, sizeof v);
-    return v - f->enum_base;
+    return lc_lamp_enum_index(f->key, v);
 }
 
 static void curve_json(lc_buf *b, const lc_curve *c, const bool *selected, lc_compat compat)
@@ -305,6 +305,7 @@ static void enum_label(const char *name, lc_compat compat, char *out, size_t siz
         {"ADAPTIVE_QMC", "Adaptive QMC", "Adaptive QMC"},
         {"CONSTANT_QMC", "Constant QMC", "Constant QMC"},
         {"POINT", "Lamp", "Point"},
+        {"RECTANGLE", "Rect", "Rectangle"},
     };
     for (size_t i = 0; i < sizeof special / sizeof special[0]; i++) {
         if (!strcmp(name, special[i][0])) {
@@ -364,6 +365,18 @@ static void schema_json(lc_buf *b, lc_compat compat)
             lc_buf_add(b, "null", 4);
         lc_buf_add(b, ",\"tip\":", 7);
         lc_buf_str(b, f->tip);
+        /* the lamp types that show it, from the key table's masks */
+        lc_buf_add(b, ",\"types\":[", 10);
+        unsigned types = lc_lamp_key_types(f->key);
+        const char *const *tn = lc_lamp_enum_names("type", compat);
+        for (int t = 0, k = 0; tn[t]; t++) {
+            if (!(types & (1u << t)))
+                continue;
+            if (k++)
+                lc_buf_add(b, ",", 1);
+            lc_buf_str(b, tn[t]);
+        }
+        lc_buf_add(b, "]", 1);
         lc_buf_printf(b, ",\"set\":\"objects.LAMP.lamp.%s=VALUE\",\"default\":", f->key);
         value_json(b, f, &def, compat);
         const char *const *names = lc_lamp_enum_names(f->key, compat);

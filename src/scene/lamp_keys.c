@@ -189,8 +189,20 @@ bool lc_parse_lamp(lc_load_ctx *c, const lc_yaml_node *map, const char *path, lc
 const char *const *lc_lamp_key_names(void)
 {
     static const char *names[LC_KEYS_MAX + 1];
-    if (!names[0])
-        lc_key_names(lc_keys_lamp, ~0u, names);
+    if (!names[0]) {
+        /* each name once: the area aliases repeat shadow_ray_samples and shadow_soft_size */
+        const char *all[LC_KEYS_MAX + 1];
+        lc_key_names(lc_keys_lamp, ~0u, all);
+        int n = 0;
+        for (int i = 0; all[i]; i++) {
+            bool seen = false;
+            for (int j = 0; j < i && !seen; j++)
+                seen = !strcmp(all[j], all[i]);
+            if (!seen)
+                names[n++] = all[i];
+        }
+        names[n] = NULL;
+    }
     return names;
 }
 
@@ -207,4 +219,25 @@ const char *const *lc_lamp_enum_names(const char *key, lc_compat compat)
         if (lc_keys_lamp[i].kind == LC_KEY_ENUM && !strcmp(lc_keys_lamp[i].name, key))
             return lc_keys_lamp[i].names;
     return NULL;
+}
+
+unsigned lc_lamp_key_types(const char *key)
+{
+    unsigned own = 0, plain = 0;
+    for (const lc_scene_key *f = lc_keys_lamp; f->name; f++)
+        if (!strcmp(f->name, key))
+            *(f->flags & LC_KEY_OWN_READ ? &own : &plain) |= f->mask;
+    return plain ? plain : own;
+}
+
+int lc_lamp_enum_index(const char *key, int value)
+{
+    for (const lc_scene_key *f = lc_keys_lamp; f->name; f++)
+        if (f->kind == LC_KEY_ENUM && !strcmp(f->name, key)) {
+            for (int i = 0; f->names[i]; i++)
+                if ((f->values ? f->values[i] : i) == value)
+                    return i;
+            return -1;
+        }
+    return value;
 }

@@ -40,7 +40,7 @@ typedef struct lc_lamp_ui_field {
     size_t offset;          /* of the value in lc_lamp */
     double hard_min, hard_max; /* what the validator accepts (min_open: > hard_min) */
     bool min_open;
-    int enum_base;          /* stored value = name index + enum_base */
+    int enum_base;          /* unused: enum values map through the key table (lc_lamp_enum_index) */
     const char *tip;
     lc_field_ui ui[2];      /* by lc_compat */
 } lc_lamp_ui_field;
@@ -53,5 +53,10 @@ const lc_lamp_ui_field *lc_lamp_ui_find(const char *key);
  * release (also "handle_types" and "extend" of falloff_curve); NULL for other keys. */
 const char *const *lc_lamp_key_names(void);
 const char *const *lc_lamp_enum_names(const char *key, lc_compat compat);
+/* The lamp types (bits 1 << lc_lamp_type) whose panels show `key`: the masks of its entries
+ * in the key table, leaving out an area alias (an OWN entry next to a plain one). */
+unsigned lc_lamp_key_types(const char *key);
+/* The index in the key table's names of an enum key's stored value; -1 if none. */
+int lc_lamp_enum_index(const char *key, int value);
 
 #endif

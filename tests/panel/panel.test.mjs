@@ -196,3 +196,25 @@ test('Save writes only the edited values into the file', async () => {
     assert.equal(saved, expected);
   } finally { stop(server); }
 });
+
+test('Lamp type: switch to Spot, the Spot Size control appears, the preview changes; undo switches back', async () => {
+  const { server, page } = await openPage('spot');
+  try {
+    const start = await finalFrame(page);
+    // 2.49's Preview buttons; SpotSi is 2.49's label of Spot Size (its tooltip says so).
+    const spotSize = page.getByRole('slider', { name: 'SpotSi', exact: true });
+    assert.equal(await spotSize.isVisible(), false, 'a point lamp has no Spot Size');
+    await page.getByRole('radio', { name: 'Spot', exact: true }).click();
+    await spotSize.waitFor({ state: 'visible' });
+    assert.match(await spotSize.getAttribute('title'), /^Spot Size/);
+    assert.equal(await page.getByRole('radio', { name: 'Spot', exact: true }).getAttribute('aria-checked'), 'true');
+    // A new spot's cone is 45° (the key is in radians).
+    assert.ok(Math.abs(Number(await spotSize.getAttribute('data-value')) - Math.PI / 4) < 1e-3);
+    const spot = await finalFrame(page, start.gen);
+    assert.ok(!same(start, spot), 'the preview changed');
+    await page.getByRole('button', { name: 'Undo' }).click();
+    await spotSize.waitFor({ state: 'hidden' });
+    const back = await finalFrame(page, spot.gen);
+    assert.ok(same(start, back), 'undo gives the point lamp back, bit for bit');
+  } finally { stop(server); }
+});

@@ -150,6 +150,10 @@ int main(void)
     CHECK_STR_CONTAINS(body_of(), "\"label\":\"No Diffuse\",\"panel\":\"Lamp\",\"order\":6,\"inverted\":true");
     CHECK_STR_CONTAINS(body_of(), "\"label\":\"Samples\",\"panel\":\"Shadow\",\"order\":7,\"inverted\":false,\"min\":1,\"min_open\":false,\"max\":16");
     CHECK_STR_CONTAINS(body_of(), "\"default\":20"); /* 2.49's new-lamp Dist */
+    /* The types that show a key come from the key table's masks (area aliases left out). */
+    CHECK_STR_CONTAINS(body_of(), "\"tip\":\"Spot Size: the angle of the cone (radians)\",\"types\":[\"SPOT\"]");
+    CHECK_STR_CONTAINS(body_of(), "\"tip\":\"Samples² shadow rays a shading point\",\"types\":[\"POINT\",\"SUN\",\"SPOT\"]");
+    CHECK_STR_CONTAINS(body_of(), "{\"value\":\"RECTANGLE\",\"label\":\"Rect\"}");
     CHECK(request("GET", "/api/state", NULL, NULL, NULL, NULL) == 200);
     CHECK_STR_CONTAINS(body_of(), "\"name\":\"Lamp\",\"object\":7");
     CHECK_STR_CONTAINS(body_of(), "\"energy\":1.5");

@@ -119,9 +119,11 @@ function applyState(s) {
   if (l) {
     for (const [key, c] of controls) {
       const f = schema.fields.find((x) => x.key === key);
-      c.row.hidden = !shown(f.show_if, l.values);
+      c.row.hidden = !f.types.includes(l.values.type) || !shown(f.show_if, l.values);
       c.set(l.values[key]);
     }
+    // A panel with no control for this lamp type (Spot Shape for a point lamp) is hidden.
+    for (const sec of $('panels').children) sec.hidden = ![...sec.querySelectorAll('.row')].some((r) => !r.hidden);
   }
   $('sets').textContent = s.sets.map((x) => `--set '${x}'`).join(' \\\n');
   drawViews($('top'), [0, 1], s, lamp);
