@@ -345,15 +345,39 @@ float lc_shadow_light_fraction(const lc_shadow_query *query, lc_shadow_occluded_
     return 1.0f - fac / (float)n;
 }
 
+uint32_t lc_shadow_rect_region(lc_vec3 lamp, lc_vec3 x, lc_vec3 y, double x0, double x1, double y0,
+                               double y1, lc_vec3 *out)
+{
+    /* grown by 1e-6 of the larger half-extent on each side, corners in double */
+    double gx = 1e-6 * fmax(fabs(x0), fabs(x1)), gy = 1e-6 * fmax(fabs(y0), fabs(y1));
+    x0 -= gx, x1 += gx, y0 -= gy, y1 += gy;
+    if (!(x1 > x0) || !(y1 > y0) || !isfinite(x1 - x0) || !isfinite(y1 - y0))
+        return 0;
+    const double cu[4] = {x0, x1, x1, x0}, cv[4] = {y0, y0, y1, y1};
+    for (int k = 0; k < 4; k++)
+        out[k] = lc_v3((float)(lamp.x + cu[k] * x.x + cv[k] * y.x), (float)(lamp.y + cu[k] * x.y + cv[k] * y.y),
+                       (float)(lamp.z + cu[k] * x.z + cv[k] * y.z));
+    return 4;
+}
+
 uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3 *out)
 {
     if (!query || !query->lamp || !query->origins || origin >= query->origin_count ||
         query->origin_count > LC_SHADOW_MAX_ORIGINS)
         return 0;
-    /* The rectangle source of spot, sun and area lamps gets no region yet: those rays are
-     * never culled (always traced), which is correct, only slower. */
-    if (query->rect)
-        return 0;
+    if (query->rect) {
+        /* Spot, sun and area (Constant and Adaptive QMC): ray ends lamp + X·su + Y·sv with
+         * su = (float)(u − ½)·size_x, u in [0, 1] (Hammersley wraps into [0, 1); Halton's
+         * float rounding can reach 1), so |su| ≤ |size_x|/2 up to one rounding; likewise sv.
+         * The region is that rectangle, grown by 1e-6; the sun's lamp_position is already
+         * maxdist up-sun of the shading point. No region without do_soft or with a zero or
+         * non-finite side (the rays then end on a point or a segment). */
+        float sx = query->size_x, sy = query->size_y;
+        if (lc_shadow_total(query) < 2 || sx == 0.0f || sy == 0.0f || !isfinite(sx) || !isfinite(sy))
+            return 0;
+        return lc_shadow_rect_region(query->lamp_position, query->rect_x, query->rect_y, -0.5 * sx,
+                                     0.5 * sx, -0.5 * sy, 0.5 * sy, out);
+    }
     uint32_t samples = lc_shadow_samples(query->lamp);
     float soft = query->lamp->shadow_soft_size;
     if (samples * samples < 2 || soft == 0.0f || !isfinite(soft))

@@ -134,7 +134,23 @@ bool lc_shadow_jitter_can_be_undefined(uint32_t samples, uint32_t osa);
  * disc, and the map is affine, so the polygon holds them whatever the basis' rounding.
  * Writes at most LC_SHADOW_REGION_SIDES points and returns their count, or 0 when the rays
  * have no region to cull over (hard shadows, soft size 0, a bad query). Pure. */
+/* For the rectangle source (rect: spot, sun, area with Constant or Adaptive QMC) it is the
+ * rectangle lamp_position + su·rect_x + sv·rect_y, |su| ≤ |size_x|/2, |sv| ≤ |size_y|/2, grown
+ * by 1e-6 (4 points), or 0 without do_soft or with a zero or non-finite side. */
 enum { LC_SHADOW_REGION_SIDES = 8 };
 uint32_t lc_shadow_region(const lc_shadow_query *query, uint32_t origin, lc_vec3 *out);
+
+/* The parallelogram lamp + u·x + v·y, u in [x0, x1], v in [y0, y1] (each range grown by 1e-6
+ * of its larger end), as 4 points in order, corners formed in double then rounded; 0 when a
+ * range is empty or not finite. */
+uint32_t lc_shadow_rect_region(lc_vec3 lamp, lc_vec3 x, lc_vec3 y, double x0, double x1, double y0,
+                               double y1, lc_vec3 *out);
+
+/* The region of a Constant Jittered call (as lc_shadow_region's): the bounding rectangle, in
+ * (rect_x, rect_y), of the table entries the call can trace (all S, whatever the mask), so it
+ * holds every end point lamp + rect_x·J[s].x + rect_y·J[s].y, jitter noise and dither
+ * included (they are already in the table). 0 for S < 2 (one ray to the centre) or a
+ * degenerate table. Writes at most 4 points. Pure. */
+uint32_t lc_shadow_jitter_region(const lc_jitter_query *query, lc_vec3 *out);
 
 #endif

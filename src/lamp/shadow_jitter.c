@@ -90,3 +90,20 @@ float lc_shadow_jitter_fraction(const lc_jitter_query *q, lc_shadow_occluded_fn 
     float f = 1.0f - (float)blocked / (float)div;
     return q->umbra ? sqrtf(f) : f;
 }
+
+uint32_t lc_shadow_jitter_region(const lc_jitter_query *q, lc_vec3 *out)
+{
+    if (!q || q->samples < 2 || !q->table)
+        return 0;
+    uint32_t S = q->samples > LC_SHADOW_MAX_SAMPLES * LC_SHADOW_MAX_SAMPLES
+                     ? LC_SHADOW_MAX_SAMPLES * LC_SHADOW_MAX_SAMPLES
+                     : q->samples;
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+    for (uint32_t s = 0; s < S; s++) {
+        double x = q->table[s][0], y = q->table[s][1];
+        if (!isfinite(x) || !isfinite(y))
+            return 0;
+        x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y);
+    }
+    return lc_shadow_rect_region(q->lamp_position, q->rect_x, q->rect_y, x0, x1, y0, y1, out);
+}

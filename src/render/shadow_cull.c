@@ -42,12 +42,25 @@ bool lc_shadow_cull_lit(const lc_render_state *state, const lc_shadow_query *que
     uint32_t n = 0, count = query->origin_count;
     if (count == 0 || count > LC_SHADOW_MAX_ORIGINS)
         return false;
-    /* Ray j starts at origin j mod origin_count and ends in that origin's region. */
+    /* Ray j starts at origin j mod origin_count and ends in that origin's region; every
+     * origin's region has the same count (8 for the disc, 4 for the rectangle), packed. */
     for (uint32_t o = 0; o < count; o++) {
-        uint32_t k = lc_shadow_region(query, o, regions + o * LC_SHADOW_REGION_SIDES);
-        if (k != LC_SHADOW_REGION_SIDES)
+        uint32_t k = lc_shadow_region(query, o, regions + o * n);
+        if (k < 3 || (o > 0 && k != n))
             return false;
         n = k;
     }
     return lc_shaft_clear(state->shaft, query->origins, count, regions, n, skip, layer_mask);
+}
+
+bool lc_shadow_cull_jitter_lit(const lc_render_state *state, const lc_jitter_query *query,
+                               const lc_accel_skip *skip, uint32_t layer_mask)
+{
+    if (!state->shaft)
+        return false;
+    lc_vec3 region[LC_SHADOW_REGION_SIDES];
+    uint32_t n = lc_shadow_jitter_region(query, region);
+    if (n < 3)
+        return false;
+    return lc_shaft_clear(state->shaft, &query->origin, 1, region, n, skip, layer_mask);
 }

@@ -21,4 +21,10 @@ lc_status lc_shadow_cull_prepare(lc_render_state *state, lc_shadow_culling mode,
 bool lc_shadow_cull_lit(const lc_render_state *state, const lc_shadow_query *query,
                         const lc_accel_skip *skip, uint32_t layer_mask);
 
+/* The same for a Constant Jittered area call: its one origin and lc_shadow_jitter_region.
+ * Then the estimate is 1 − 0/div (or its sqrt), exactly 1; when the mask lets no ray through
+ * (div = 0) the estimator returns 1 as well. */
+bool lc_shadow_cull_jitter_lit(const lc_render_state *state, const lc_jitter_query *query,
+                               const lc_accel_skip *skip, uint32_t layer_mask);
+
 #endif

@@ -248,7 +248,9 @@ static float light_fraction(void *vctx, int lamp_index, const lc_shade_lamp *lam
         float scratch[LC_AREA_MAX_SAMPLES][2];
         lc_rng_key nk = lc_rng_key_make(state->scene->render.seed, pixel, 0, (uint32_t)lamp_index);
         jq.table = lc_area_shadow_table(lamp->area, lp, c->sx, c->sy, &nk, scratch);
-        f = lc_shadow_jitter_fraction(&jq, occluded, &o, &st, NULL);
+        lit = lc_shadow_cull_jitter_lit(state, &jq, &o.skip, o.layer_mask);
+        if (!lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY)
+            f = lc_shadow_jitter_fraction(&jq, occluded, &o, &st, NULL);
     } else {
         lit = lc_shadow_cull_lit(state, &q, &o.skip, o.layer_mask);
         if (!lit || state->shadow_culling == LC_SHADOW_CULLING_VERIFY)

@@ -309,6 +309,62 @@ static void attacks(void)
            "", NULL, 0);
 }
 
+/* Spot, sun and area lamps: their rectangle sources (and the area lamp's Constant Jittered
+ * tables, with dither and noise) under the same attacks: points on a shadow edge (the hard
+ * line x = 0 of the square's edge through the lamp centre falls on a floor grid line; the
+ * rectangle's sides at x = ±0.5 give penumbra edges at x = ∓0.5), an occluder through the
+ * rectangle and one touching its side x = 0.5, and the benchmark's spheres; each also at 1
+ * thread and in a region. */
+static const struct { const char *name, *extra; } rect_lamps[] = {
+    {"spot c", ", type: SPOT, spot_size: 2.6, shadow_ray_sample_method: CONSTANT_QMC"},
+    {"spot a", ", type: SPOT, spot_size: 2.6, shadow_ray_sample_method: ADAPTIVE_QMC"},
+    {"sun c", ", type: SUN, shadow_ray_sample_method: CONSTANT_QMC"},
+    {"sun a", ", type: SUN, shadow_ray_sample_method: ADAPTIVE_QMC"},
+    {"area c", ", type: AREA, distance: 6, shadow_ray_sample_method: CONSTANT_QMC"},
+    {"area a rect", ", type: AREA, distance: 6, shape: RECTANGLE, size_y: 0.6, shadow_ray_samples_y: 5,"
+                    " shadow_ray_sample_method: ADAPTIVE_QMC"},
+    {"area j", ", type: AREA, distance: 6, shadow_ray_sample_method: CONSTANT_JITTERED"},
+    {"area j dither", ", type: AREA, distance: 6, shape: RECTANGLE, size_y: 0.6, shadow_ray_samples_y: 3,"
+                      " shadow_ray_sample_method: CONSTANT_JITTERED, use_dither: true"},
+    {"area j noise umbra", ", type: AREA, distance: 6, shadow_ray_sample_method: CONSTANT_JITTERED,"
+                           " use_jitter: true, use_umbra: true"},
+};
+
+static void lamp_types(void)
+{
+    for (size_t i = 0; i < sizeof rect_lamps / sizeof rect_lamps[0]; i++) {
+        char label[128];
+        snprintf(label, sizeof label, "%s, shadow edge", rect_lamps[i].name);
+        attack(label,
+               GRIDFLOOR
+               "  - name: Sq\n    type: MESH\n    material: m\n"
+               "    mesh: {vertices: [[0, -3, 2], [3, -3, 2], [3, 3, 2], [0, 3, 2]], faces: [[0, 1, 2, 3]]}\n",
+               rect_lamps[i].extra, NULL, 0);
+        snprintf(label, sizeof label, "%s, occluder touching the rectangle", rect_lamps[i].name);
+        attack(label,
+               FLOOR
+               "  - name: Plate\n    type: MESH\n    material: m\n"
+               "    mesh: {vertices: [[-0.2, -0.2, 4], [0.2, -0.2, 4], [0.2, 0.2, 4], [-0.2, 0.2, 4]], faces: [[0, 1, 2, 3]]}\n"
+               "  - name: Rim\n    type: MESH\n    material: m\n"
+               "    mesh: {vertices: [[0.5, -1, 3.5], [2, -1, 3.5], [2, 1, 4.5], [0.5, 1, 4.5]], faces: [[0, 1, 2, 3]]}\n"
+               "  - {name: B, type: MESH, material: m, use_smooth: true, location: [-1.5, 1, 1], mesh: {primitive: UV_SPHERE}}\n",
+               rect_lamps[i].extra, NULL, 0);
+        /* the benchmark's spheres with this lamp: 1 and 2 threads, OSA 8, and a region */
+        char set[512];
+        snprintf(set, sizeof set, "objects.Lamp.lamp={shadow_method: RAY_SHADOW, shadow_ray_samples: 6, shadow_soft_size: 1.0%s}",
+                 rect_lamps[i].extra);
+        const char *sets[] = {set, "render.resolution_x=64", "render.resolution_y=36", "render.antialiasing_samples=8"};
+        lc_scene *scene = load_example("receding-spheres.yaml", sets, 4);
+        if (!scene)
+            continue;
+        snprintf(label, sizeof label, "%s, receding spheres", rect_lamps[i].name);
+        check_scene(label, scene, 1, NULL, NULL);
+        const int region[4] = {21, 7, 55, 30};
+        check_scene(label, scene, 2, region, NULL);
+        lc_scene_destroy(scene);
+    }
+}
+
 /* The same scene at coordinates scaled by s (camera, lamp, objects; the soft size too, up to
  * its limit of 100). */
 static void scales(void)
@@ -361,6 +417,21 @@ static void known_counts(void)
     CHECK(st.shadow_calls_unused == st.shading_points);
     CHECK(st.shadow_calls == 0 && st.shadow_calls_culled_lit == 0);
     lc_render_stats_free(&st);
+    /* The same lone floor under each rectangle lamp (pointing down, so every point is lit
+     * and in the spot's cone): nothing but the floor, every call culled, no ray traced. */
+    for (size_t i = 0; i < sizeof rect_lamps / sizeof rect_lamps[0]; i++) {
+        char set[512], label[128];
+        snprintf(set, sizeof set, "objects.Lamp.lamp={shadow_method: RAY_SHADOW, shadow_ray_samples: 4, shadow_soft_size: 2%s}",
+                 rect_lamps[i].extra);
+        const char *sets[] = {set};
+        snprintf(label, sizeof label, "lone floor, %s", rect_lamps[i].name);
+        memset(&st, 0, sizeof st);
+        check_text(label, text, sets, 1, 1, &st);
+        CHECK(st.shading_points == 40 * 30);
+        CHECK(st.shadow_calls_culled_lit == st.shading_points);
+        CHECK(st.shadow_calls == 0 && st.shadow_rays == 0);
+        lc_render_stats_free(&st);
+    }
 }
 
 /* Seeded random scenes: boxes, spheres and slabs between a floor and a lamp. */
@@ -412,6 +483,7 @@ int main(void)
     snprintf(source_dir, sizeof source_dir, "%s", src ? src : "../..");
     known_counts();
     attacks();
+    lamp_types();
     scales();
     examples();
     receding_spheres();
