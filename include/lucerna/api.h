@@ -58,9 +58,9 @@ typedef enum lc_scene_format {
 lc_scene_format lc_scene_detect_format(const void *data, size_t size);
 
 /* Opens a scene file of any supported format (detected from its content, not its name) and
- * applies `sets` as lc_scene_load does. YAML and JSON go to lc_scene_load. A .blend file is
- * LC_ERROR_INVALID ("… .blend files are not supported by this build") until the library has
- * its .blend reader; this is the entry that will dispatch to it. Errors as lc_scene_load. */
+ * applies `sets` as lc_scene_load does (which reads YAML, JSON and Blender 2.4x–5.x .blend
+ * files, docs/blend.md; a .blend gives its current scene: lc_scene_load_named picks another).
+ * Errors as lc_scene_load. */
 lc_status lc_scene_open(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag);
 

@@ -156,7 +156,7 @@ class Scene:
 
     @classmethod
     def open(cls, path, sets=()):
-        """A scene file (YAML or JSON; .blend once the library reads it) with --set options."""
+        """A scene file (YAML, JSON or a Blender .blend, detected from its bytes) with --set options."""
         arr, n = _lib.sets_array(sets)
         h = ctypes.c_void_p()
         d = _diag()

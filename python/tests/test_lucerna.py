@@ -78,7 +78,10 @@ class TestLucerna(unittest.TestCase):
             lucerna.Scene.open(os.path.join(HERE, "no-such-scene.yaml"))
         with self.assertRaises(lucerna.Error) as e:
             lucerna.Scene.from_string(b"BLENDER-v279REND", "x.blend")
-        self.assertIn(".blend", e.exception.message)
+        # the .blend reader's error: the file and what is wrong at which block and offset
+        self.assertEqual(e.exception.file, "x.blend")
+        self.assertIn("truncated", e.exception.message)
+        self.assertIn("file offset 12", e.exception.message)
 
     def test_falloff(self):
         lamp = lucerna.default_lamp(lucerna.COMPAT_249, ["falloff_type=INVERSE_SQUARE"])
@@ -113,6 +116,21 @@ class TestLucerna(unittest.TestCase):
                     self.assertEqual(a.read(), b.read())
         region = s.render(region=(10, 20, 30, 25))
         numpy.testing.assert_array_equal(region, px[20:25, 10:30])
+
+    def test_blend(self):
+        # A .blend opens like a scene file (the 2.48 default cube, tests/blend/data) and renders
+        # the same pixels as the program does from the same file.
+        path = os.path.join(SOURCE, "tests", "blend", "data", "BlenderDefault_248.blend")
+        s = lucerna.Scene.open(path, ["render.resolution_percentage=10"])
+        px = s.render()
+        self.assertEqual(px.ndim, 3)
+        self.assertGreater(float(px[:, :, :3].max()), 0.0)
+        if CLI:
+            with tempfile.TemporaryDirectory() as tmp:
+                cli = os.path.join(tmp, "cli.pfm")
+                subprocess.run([CLI, "render", path, "-o", cli, "--set",
+                                "render.resolution_percentage=10"], check=True)
+                numpy.testing.assert_array_equal(read_pfm(cli), px[:, :, :3])
 
     def test_cancel(self):
         s = lucerna.Scene.open(EXAMPLE, SMALL)

@@ -94,26 +94,11 @@ lc_scene_format lc_scene_detect_format(const void *data, size_t size)
     return LC_SCENE_FORMAT_YAML;
 }
 
-static lc_status no_blend(const char *name, lc_diag *diag)
-{
-    return lc_diag_set(diag, LC_ERROR_INVALID, name, 0, 0, "",
-                       "expected a YAML or JSON scene; got a .blend file (.blend files are not "
-                       "supported by this build)");
-}
-
+/* lc_scene_load reads every format itself (a .blend is recognised by its bytes, docs/blend.md):
+ * these entries are the API's names for it. */
 lc_status lc_scene_open(const char *path, const char *const *sets, int set_count,
                         lc_scene **out, lc_diag *diag)
 {
-    *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (f) {
-        char head[8];
-        size_t got = fread(head, 1, sizeof head, f);
-        fclose(f);
-        if (lc_scene_detect_format(head, got) == LC_SCENE_FORMAT_BLEND)
-            return no_blend(path, diag);
-    }
-    /* Unreadable files get lc_scene_load's own error. */
     return lc_scene_load(path, sets, set_count, out, diag);
 }
 
@@ -121,9 +106,6 @@ lc_status lc_scene_open_memory(const void *data, size_t size, const char *name_f
                                const char *const *sets, int set_count, lc_scene **out,
                                lc_diag *diag)
 {
-    *out = NULL;
-    if (lc_scene_detect_format(data, size) == LC_SCENE_FORMAT_BLEND)
-        return no_blend(name_for_diags ? name_for_diags : "<string>", diag);
     return lc_scene_load_memory(data, size, name_for_diags, sets, set_count, out, diag);
 }
 

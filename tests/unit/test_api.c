@@ -41,9 +41,19 @@ int main(void)
     CHECK(lc_scene_detect_format("", 0) == LC_SCENE_FORMAT_UNKNOWN);
 
     lc_scene *s = NULL;
+    /* A .blend goes to the .blend reader: a truncated one is its error, naming the file. */
     CHECK(lc_scene_open_memory("BLENDER-v279REND", 16, "x.blend", NULL, 0, &s, &d) == LC_ERROR_INVALID);
     CHECK(s == NULL);
-    CHECK_STR_CONTAINS(d.message, ".blend");
+    CHECK(!strcmp(d.file, "x.blend"));
+    lc_diag_init(&d);
+    /* A real one opens with its objects: the default cube of 2.48 (tests/blend/data). */
+    const char *src = getenv("LC_SOURCE_DIR");
+    char blend_path[1024];
+    snprintf(blend_path, sizeof blend_path, "%s/tests/blend/data/BlenderDefault_248.blend", src ? src : "..");
+    CHECK(lc_scene_open(blend_path, NULL, 0, &s, &d) == LC_OK);
+    CHECK(s && lc_scene_find_object(s, "Cube") >= 0 && lc_scene_find_object(s, "Lamp") >= 0);
+    lc_scene_destroy(s);
+    s = NULL;
     lc_diag_init(&d);
     CHECK(lc_scene_open_memory("{\"format\": \"lucerna/1\"}", 23, "j.json", NULL, 0, &s, &d) == LC_OK);
     lc_scene_destroy(s);
