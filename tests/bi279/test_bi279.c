@@ -78,7 +78,7 @@ static double region_stats(const lc_image *img, int c, int n, double *means)
 
 static void run_case(const char *root, const char *name, const char *dump)
 {
-    char dir[4096], path[4096], label[4200];
+    char dir[4096], path[4096 + 32], label[4200];
     snprintf(dir, sizeof dir, "%s/%s", root, name);
     snprintf(label, sizeof label, "bi279 %s", name);
     tolerance tol;
