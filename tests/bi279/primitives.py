@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Writes primitives/NAME.txt: the mesh Blender 2.79's bpy.ops.mesh.primitive_*_add builds with
 # the parameters below, as Blender stores it (vertex order, polygon order, first corner). Run
-# by regen.sh inside Blender 2.79 on startup-2.67.blend. Format: "v X Y Z" per vertex (repr of
+# by regen.sh inside Blender 2.79 on base.blend. Format: "v X Y Z" per vertex (repr of
 # the float32), "f I J K ..." per polygon; the first line names the Lucerna primitive.
 import bpy, os
 
