@@ -229,7 +229,7 @@ const lc_scene_key lc_keys_lamp[] = {
     BOOL("use_shadow_layer", SHADOW_LAMPS, L, use_shadow_layer),
     FLOAT3("shadow_color", SHADOW_LAMPS, L, shadow_color, NONNEG, 0),
     /* spot: RNA spot_size is radians, hard 1° … 180° */
-    FLOAT("spot_size", LT(SPOT), L, spot_size, CLOSED(0.017453292, 3.1415927)),
+    FLOAT("spot_size", LT(SPOT), L, spot_size, CLOSED(0.017453292, 3.1415927410125732)), /* float(π) */
     FLOAT("spot_blend", LT(SPOT), L, spot_blend, CLOSED(0, 1)),
     BOOL("use_square", LT(SPOT), L, use_square),
     BOOL("use_halo", LT(SPOT), L, use_halo),

@@ -409,6 +409,16 @@ static void test_bad_input(void)
         CHECK(strstr(buf, "halo") != NULL);
         lc_scene_destroy(s);
     }
+    /* RNA's upper limit, 180°, is the float nearest π: both π written out and that float load
+     * (a .blend's 180° spot arrives as that float). */
+    const char *wide = HDR "  - {name: S, type: LAMP, lamp: {type: SPOT, spot_size: 3.14159265358979}}\n"
+                           "  - {name: T, type: LAMP, lamp: {type: SPOT, spot_size: 3.1415927410125732}}\n";
+    s = lc_check_load("spot 180", "wide.yaml", wide, NULL, 0);
+    if (s) {
+        CHECK(lc_scene_find_lamp(s, "S")->spot_size == (float)PI);
+        CHECK(lc_scene_find_lamp(s, "T")->spot_size == (float)PI);
+        lc_scene_destroy(s);
+    }
 }
 
 int main(void)
