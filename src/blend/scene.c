@@ -912,7 +912,8 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     }
     bool negative = energy < 0;
     put_num(c, l, "energy", fabs(energy));
-    put_num(c, l, "distance", getd(c, la, "dist", 20));
+    if (type != 1) /* a sun has no distance */
+        put_num(c, l, "distance", getd(c, la, "dist", 20));
     int falloff;
     if (has(c, la, "falloff_type") && at_least(bf, 245, 1)) {
         falloff = (int)getd(c, la, "falloff_type", 1);
@@ -950,11 +951,10 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     bool buf = !modern && (mode & LA_SHAD_BUF) && type == 2;
     if (buf && !ray)
         warn(c, "lamp \"%s\": buffer shadows are not supported (rendered without shadow)", name);
-    if (type == 3)
-        ray = false; /* hemi lamps never cast shadows */
-    put_enum(c, l, "shadow_method", ray ? "RAY_SHADOW" : "NOSHADOW");
     int method = (int)getd(c, la, "ray_samp_method", 1);
-    if (type != 4) {
+    if (type == 3) {
+        /* hemi lamps never cast shadows and have none of the shadow keys */
+    } else if (type != 4) {
         /* BI rewrites Constant Jittered to Adaptive QMC for ray-shadowed non-area lamps. */
         if (method == 0)
             method = 1;
@@ -984,27 +984,33 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
         put_bool(c, l, "use_dither", st & 4);
         put_bool(c, l, "use_jitter", st & 8);
     }
-    if (has(c, la, "adapt_thresh"))
-        put_num(c, l, "shadow_adaptive_threshold", getd(c, la, "adapt_thresh", 0.001));
+    if (type != 3) {
+        /* BUFFER_SHADOW only for spots (the bit is inert for the other types) */
+        put_enum(c, l, "shadow_method", ray ? "RAY_SHADOW" : buf ? "BUFFER_SHADOW" : "NOSHADOW");
+        if (has(c, la, "adapt_thresh"))
+            put_num(c, l, "shadow_adaptive_threshold", getd(c, la, "adapt_thresh", 0.001));
+        put_bool(c, l, "use_shadow_layer", mode & LA_LAYER_SHADOW);
+    }
     put_bool(c, l, "use_only_shadow", mode & LA_ONLYSHADOW);
-    put_bool(c, l, "use_shadow_layer", mode & LA_LAYER_SHADOW);
-    if (has(c, la, "shdwr")) {
+    if (type != 3 && has(c, la, "shdwr")) {
         float sc[3] = {(float)getd(c, la, "shdwr", 0), (float)getd(c, la, "shdwg", 0), (float)getd(c, la, "shdwb", 0)};
         put_vec(c, l, "shadow_color", sc, 3);
     }
     if (type == 2) {
-        double size = getd(c, la, "spotsize", 45);
-        /* Blender 2.69.4 versioning: spot size was stored in degrees before. */
+        float size = (float)getd(c, la, "spotsize", 45);
+        /* Blender 2.69.4 versioning: spot size was stored in degrees before (converted in
+         * float, as Blender's DEG2RADF does). */
         if (!at_least(bf, 269, 4))
-            size = size * 3.14159265358979323846 / 180.0;
+            size *= (float)(3.14159265358979323846 / 180.0);
         put_num(c, l, "spot_size", size);
         put_num(c, l, "spot_blend", getd(c, la, "spotblend", 0.15));
         put_bool(c, l, "use_square", mode & LA_SQUARE);
         put_bool(c, l, "use_halo", mode & LA_HALO);
         put_num(c, l, "halo_intensity", getd(c, la, "haint", 1));
+        long long step = (long long)getd(c, la, "shadhalostep", 0);
+        put_int(c, l, "halo_step", step < 0 ? 0 : step > 12 ? 12 : step);
         if (mode & LA_HALO)
             warn(c, "lamp \"%s\": spot halos are not supported", name);
-        put_enum(c, l, "shadow_method", ray ? "RAY_SHADOW" : buf ? "BUFFER_SHADOW" : "NOSHADOW");
     }
     put(c, o, "lamp", l);
     add(c, objects, o);

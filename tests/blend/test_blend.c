@@ -80,6 +80,7 @@ typedef struct fixture {
  * files' contents: the default cube is 12 triangles, Suzanne 500 faces = 968 triangles. */
 static const fixture fixtures[] = {
     {"4Cubes4Mats_248.blend", 5, 1, 4, 48, 4},
+    {"AreaLight_269.blend", 4, 3, 1, 12, 1},
     {"BlenderDefault_248.blend", 2, 1, 1, 12, 1},
     {"BlenderDefault_250.blend", 2, 1, 1, 12, 1},
     {"BlenderDefault_250_Compressed.blend", 2, 1, 1, 12, 1},
@@ -150,16 +151,31 @@ static void test_fixtures(void)
         check_counts(fixtures[i].file, s, &fixtures[i]);
         lc_scene_destroy(s);
     }
-    /* Area lamps are read but refused by the loader until the scene format has lamp types
-     * (docs/blend.md). */
+    /* AreaLight_269: Foo a 1 x 1 square area, Bar a 0.5 x 2 rectangle of energy 100, Baz a
+     * point (the values the file's Lamp blocks hold, read with blendpatch_get). */
     {
         char p[1024];
         snprintf(p, sizeof p, "%s/tests/blend/data/AreaLight_269.blend", dir);
         lc_scene *a = NULL;
         lc_diag e;
         lc_diag_init(&e);
-        CHECK(lc_scene_load(p, NULL, 0, &a, &e) == LC_ERROR_INVALID && !a);
-        CHECK_STR_CONTAINS(fmt(&e), "(lamp \"Bar\"): error: objects[1].lamp.shadow_ray_samples_x: unknown key");
+        CHECK(lc_scene_load(p, NULL, 0, &a, &e) == LC_OK && a);
+        const lc_lamp *foo = a ? lc_scene_find_lamp(a, "Foo") : NULL;
+        const lc_lamp *bar = a ? lc_scene_find_lamp(a, "Bar") : NULL;
+        const lc_lamp *baz = a ? lc_scene_find_lamp(a, "Baz") : NULL;
+        CHECK(foo && bar && baz);
+        if (foo && bar && baz) {
+            CHECK(foo->type == LC_LAMP_AREA && foo->shape == LC_AREA_SQUARE);
+            CHECK_NEAR(foo->shadow_soft_size, 1, 0);
+            CHECK(bar->type == LC_LAMP_AREA && bar->shape == LC_AREA_RECTANGLE);
+            CHECK_NEAR(bar->shadow_soft_size, 0.5, 0);
+            CHECK_NEAR(bar->size_y, 2, 0);
+            CHECK_NEAR(bar->energy, 100, 0);
+            CHECK(baz->type == LC_LAMP_POINT);
+            /* the file's buffer-shadow bit is inert for area and point lamps */
+            CHECK(foo->shadow_method == LC_SHADOW_NONE && bar->shadow_method == LC_SHADOW_NONE);
+        }
+        lc_scene_destroy(a);
     }
     /* The same file as zstd (3.0+'s container) gives the same scene. */
     size_t n;
@@ -170,7 +186,7 @@ static void test_fixtures(void)
     CHECK(!ZSTD_isError(zn));
     lc_diag d;
     lc_scene *s = load_mem(z, zn, NULL, &d);
-    check_counts("BlenderDefault_269 as zstd", s, &fixtures[5]);
+    check_counts("BlenderDefault_269 as zstd", s, &fixtures[6]);
     CHECK_STR_CONTAINS(s ? lc_scene_source(s) : NULL, "zstd");
     lc_scene_destroy(s);
     free(z);
@@ -261,6 +277,9 @@ static void same_lamp(const char *what, lc_scene *a, lc_scene *b)
     SAME(shadow_ray_samples) SAME(shadow_soft_size) SAME(shadow_adaptive_threshold)
     SAME(use_only_shadow) SAME(use_shadow_layer) SAME(color[0]) SAME(shadow_color[0])
     SAME(falloff_curve.count) SAME(falloff_curve.extend) SAME(falloff_curve.use_clip)
+    SAME(type) SAME(spot_size) SAME(spot_blend) SAME(use_square) SAME(use_halo)
+    SAME(halo_intensity) SAME(halo_step) SAME(shape) SAME(size_y) SAME(gamma)
+    SAME(shadow_ray_samples_y) SAME(use_umbra) SAME(use_dither) SAME(use_jitter)
 #undef SAME
     for (int i = 0; i < x->falloff_curve.count && i < y->falloff_curve.count; i++)
         if (x->falloff_curve.points[i].x != y->falloff_curve.points[i].x ||
@@ -356,6 +375,79 @@ static void test_lamp_fields(void)
           lc_scene_find_lamp(s, "Lamp")->falloff_type == LC_FALLOFF_INVERSE_LINEAR);
     lc_scene_destroy(s);
     free(b248);
+}
+
+/* 2b. Lamp types: BlenderDefault_269's lamp patched to each type (up to six fields), against
+ * the same lamp written in YAML. `version` != NULL rewrites the header's version first (a
+ * 2.4x file reads as compat 2.49). */
+typedef struct typed_case {
+    const char *what, *version;
+    struct { const char *field; double value; } set[6];
+    const char *yaml; /* the lamp mapping's keys after type */
+} typed_case;
+
+static void test_lamp_types(void)
+{
+    enum { RAY = 8192 };
+    static const typed_case cases[] = {
+        {"sun", NULL, {{"type", 1}, {"ray_samp", 3}},
+         "{type: SUN, shadow_method: RAY_SHADOW, shadow_ray_samples: 3, shadow_soft_size: 0.1}"},
+        {"hemi", NULL, {{"type", 3}, {"energy", 0.5}},
+         "{type: HEMI, energy: 0.5, distance: 29.9999828}"},
+        /* BlenderDefault_269 is 2.69.0: saved as 2.70 its spot size is radians */
+        {"spot", "270", {{"type", 2}, {"spotsize", 0.5}, {"spotblend", 0.25}, {"mode", RAY | 128}, {"shadhalostep", 4}},
+         "{type: SPOT, distance: 29.9999828, falloff_type: INVERSE_SQUARE, shadow_method: RAY_SHADOW,"
+         " shadow_soft_size: 0.1, spot_size: 0.5, spot_blend: 0.25, use_square: true, halo_step: 4}"},
+        {"spot buffer + halo", NULL, {{"type", 2}, {"mode", 1 | 2}, {"haint", 2}},
+         "{type: SPOT, distance: 29.9999828, falloff_type: INVERSE_SQUARE, shadow_method: BUFFER_SHADOW,"
+         " shadow_soft_size: 0.1, spot_size: 1.30899692, use_halo: true, halo_intensity: 2}"},
+        /* 2.69.4 versioning: 45 in a 2.68 file is degrees (float(pi / 4) in radians) */
+        {"spot 2.68", "268", {{"type", 2}, {"spotsize", 45}},
+         "{type: SPOT, distance: 29.9999828, falloff_type: INVERSE_SQUARE, shadow_method: RAY_SHADOW,"
+         " shadow_soft_size: 0.1, spot_size: 0.785398163}"},
+        {"area rectangle", NULL,
+         {{"type", 4}, {"area_shape", 1}, {"area_size", 0.5}, {"area_sizey", 2}, {"ray_sampy", 5}, {"k", 1.5}},
+         "{type: AREA, distance: 29.9999828, shadow_method: RAY_SHADOW, shape: RECTANGLE, size: 0.5,"
+         " size_y: 2, shadow_ray_samples_y: 5, gamma: 1.5}"},
+        {"area square jittered", NULL,
+         {{"type", 4}, {"area_shape", 0}, {"ray_samp", 4}, {"ray_samp_method", 0}, {"ray_samp_type", 2 | 8}},
+         "{type: AREA, distance: 29.9999828, shadow_method: RAY_SHADOW, shape: SQUARE, size: 0.1,"
+         " shadow_ray_samples_x: 4, shadow_ray_sample_method: CONSTANT_JITTERED, use_umbra: true,"
+         " use_jitter: true}"},
+        /* 2.44.3 versioning: an older file's area lamp is Constant Jittered */
+        {"area 2.44", "244", {{"type", 4}, {"area_shape", 0}, {"ray_samp_method", 1}, {"ray_samp_type", 4}},
+         "{type: AREA, distance: 29.9999828, shadow_method: RAY_SHADOW, shape: SQUARE, size: 0.1,"
+         " shadow_ray_sample_method: CONSTANT_JITTERED, use_dither: true}"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        const typed_case *k = &cases[i];
+        size_t n;
+        uint8_t *b = raw("BlenderDefault_269.blend", &n);
+        CHECK(b != NULL);
+        if (!b)
+            continue;
+        if (k->version)
+            memcpy(b + 9, k->version, 3);
+        for (int j = 0; j < 6 && k->set[j].field; j++)
+            CHECK(lc_blendpatch(b, n, "Lamp", 0, k->set[j].field, 0, k->set[j].value));
+        lc_diag d;
+        lc_scene *a = load_mem(b, n, NULL, &d);
+        if (!a)
+            fprintf(stderr, "%s: %s\n", k->what, fmt(&d));
+        free(b);
+        char text[2048];
+        snprintf(text, sizeof text,
+                 "format: lucerna/1\ncompat: \"%s\"\nobjects:\n  - name: Lamp\n    type: LAMP\n"
+                 "    lamp: %s\n", k->version && k->version[1] == '4' ? "2.49" : "2.79", k->yaml);
+        lc_scene *y = NULL;
+        lc_diag_init(&d);
+        lc_scene_load_string(text, "lamp.yaml", NULL, 0, &y, &d);
+        if (!y)
+            fprintf(stderr, "%s (yaml): %s\n", k->what, fmt(&d));
+        same_lamp(k->what, a, y);
+        lc_scene_destroy(a);
+        lc_scene_destroy(y);
+    }
 }
 
 /* 3. Bad input -------------------------------------------------------------------------- */
@@ -547,6 +639,7 @@ int main(void)
         dir = "..";
     test_fixtures();
     test_lamp_fields();
+    test_lamp_types();
     test_bad_input();
     test_nonplanar_quad();
     return lc_check_finish();
