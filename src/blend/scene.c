@@ -949,8 +949,7 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     /* Shadows: 2.8+ has one bit (LA_SHADOW = 1, the old buffer bit) for "shadows on". */
     bool ray = modern ? (mode & 1) != 0 : (mode & LA_SHAD_RAY) != 0;
     bool buf = !modern && (mode & LA_SHAD_BUF) && type == 2;
-    if (buf && !ray)
-        warn(c, "lamp \"%s\": buffer shadows are not supported (rendered without shadow)", name);
+    /* a spot's BUFFER_SHADOW is warned about by the loader (lamp_warnings.c) */
     int method = (int)getd(c, la, "ray_samp_method", 1);
     if (type == 3) {
         /* hemi lamps never cast shadows and have none of the shadow keys */
