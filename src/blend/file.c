@@ -457,7 +457,7 @@ lc_status lc_blend_file_open(lc_blend_file *bf, uint8_t *buf, size_t size, const
                 if (s >= 0) {
                     lc_blend_field fs = lc_blend_find(bf, s, "subversion");
                     lc_blend_field fc = lc_blend_find(bf, s, "curscene");
-                    bf->subversion = (int)lc_blend_num(bf, g, g->data, fs, 0, 0);
+                    bf->subversion = lc_blend_to_int(lc_blend_num(bf, g, g->data, fs, 0, 0));
                     bf->curscene = lc_blend_ptr(bf, g, g->data, fc, 0);
                 }
                 break;

@@ -129,6 +129,23 @@ uint64_t lc_blend_elements(const lc_blend_file *bf, const lc_blend_block *b, int
 
 /* Reads of element `elem` of a struct array starting at block data offset `base`, field
  * `f`, array entry `i`. Out-of-block or absent reads give `fallback` (and false). */
+/* A number read from the file as an integer of C's types, saturated: a fuzzed or damaged file
+ * can declare any field as float or double and hold NaN or ±1e38 there, and converting such a
+ * double to an integer type that cannot hold it is undefined behaviour. NaN gives 0. */
+static inline long long lc_blend_to_ll(double d)
+{
+    /* ±2^62: the sum or difference of two such values still fits (face corner arithmetic). */
+    return d != d ? 0 : d >= 0x1p62 ? (1LL << 62) : d <= -0x1p62 ? -(1LL << 62) : (long long)d;
+}
+static inline int lc_blend_to_int(double d)
+{
+    return d != d ? 0 : d >= 2147483647.0 ? 2147483647 : d <= -2147483648.0 ? (-2147483647 - 1) : (int)d;
+}
+/* Negative, NaN or ≥ 2^32 → UINT32_MAX: as an index, always out of range. */
+static inline uint32_t lc_blend_to_u32(double d)
+{
+    return d >= 0.0 && d < 4294967296.0 ? (uint32_t)d : UINT32_MAX;
+}
 bool lc_blend_in(const lc_blend_block *b, uint64_t offset, uint64_t bytes);
 double lc_blend_num(const lc_blend_file *bf, const lc_blend_block *b, uint64_t base,
                     lc_blend_field f, uint32_t i, double fallback);

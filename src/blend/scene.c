@@ -280,11 +280,11 @@ static const char *const specular_names[] = {"COOKTORR", "PHONG", "BLINN", "TOON
 
 static void material_warnings(ctx *c, ref m, const char *name)
 {
-    int mode = (int)getd(c, m, "mode", 0);
+    int mode = lc_blend_to_int(getd(c, m, "mode", 0));
     lc_blend_field mt = F(c, m.s, "mtex");
     for (uint32_t i = 0; mt.found && mt.pointer && i < mt.count; i++) {
         ref x = deref(c, lc_blend_ptr(c->bf, m.b, m.at, mt, i), "MTex");
-        if (x.b && getp(c, x, "tex") && (!has(c, m, "septex") || !((int)getd(c, m, "septex", 0) >> i & 1))) {
+        if (x.b && getp(c, x, "tex") && (!has(c, m, "septex") || !(lc_blend_to_int(getd(c, m, "septex", 0)) >> i & 1))) {
             warn(c, "material \"%s\": textures are not supported (ignored)", name);
             break;
         }
@@ -294,13 +294,13 @@ static void material_warnings(ctx *c, ref m, const char *name)
     if ((mode & (MA_ZTRANSP | MA_RAYTRANSP | (c->compat == 279 ? MA_TRANSP : 0))) &&
         getd(c, m, "alpha", 1) < 1)
         warn(c, "material \"%s\": transparency is not supported (rendered opaque)", name);
-    if ((int)getd(c, m, "sss_flag", 0) & 1)
+    if (lc_blend_to_int(getd(c, m, "sss_flag", 0)) & 1)
         warn(c, "material \"%s\": subsurface scattering is not supported (ignored)", name);
-    bool halo = has(c, m, "material_type") ? (int)getd(c, m, "material_type", 0) == 2
+    bool halo = has(c, m, "material_type") ? lc_blend_to_int(getd(c, m, "material_type", 0)) == 2
                                            : (mode & MA_HALO_249) != 0;
     if (halo)
         warn(c, "material \"%s\": halo materials are not supported (shaded as a surface)", name);
-    if ((int)getd(c, m, "use_nodes", 0) && getp(c, m, "nodetree"))
+    if (lc_blend_to_int(getd(c, m, "use_nodes", 0)) && getp(c, m, "nodetree"))
         warn(c, "material \"%s\": node materials are not supported (its base settings are used)",
              name);
 }
@@ -344,7 +344,7 @@ static const char *material(ctx *c, uint64_t ptr)
     float col[3] = {(float)getd(c, m, "r", 0.8), (float)getd(c, m, "g", 0.8), (float)getd(c, m, "b", 0.8)};
     put_vec(c, map, "diffuse_color", col, 3);
     put_num(c, map, "diffuse_intensity", getd(c, m, "ref", 0.8));
-    int ds = (int)getd(c, m, "diff_shader", 0), ss = (int)getd(c, m, "spec_shader", 0);
+    int ds = lc_blend_to_int(getd(c, m, "diff_shader", 0)), ss = lc_blend_to_int(getd(c, m, "spec_shader", 0));
     if (ds < 0 || ds > 4) {
         warn(c, "material \"%s\": unknown diffuse shader %d (Lambert used)", name, ds);
         ds = 0;
@@ -357,7 +357,7 @@ static const char *material(ctx *c, uint64_t ptr)
     float spec[3] = {(float)getd(c, m, "specr", 1), (float)getd(c, m, "specg", 1), (float)getd(c, m, "specb", 1)};
     put_vec(c, map, "specular_color", spec, 3);
     put_num(c, map, "specular_intensity", getd(c, m, "spec", 0.5));
-    put_int(c, map, "specular_hardness", (long long)getd(c, m, "har", 50));
+    put_int(c, map, "specular_hardness", lc_blend_to_ll(getd(c, m, "har", 50)));
     put_enum(c, map, "specular_shader", specular_names[ss]);
     /* The keys of the shaders in use only (param[] means something else for each). */
     static const struct {
@@ -384,12 +384,12 @@ static const char *material(ctx *c, uint64_t ptr)
                     geti(c, m, shader_keys[i].field, shader_keys[i].index, shader_keys[i].fallback));
     put_num(c, map, "ambient", getd(c, m, "amb", c->compat == 249 ? 0.5 : 1));
     put_num(c, map, "emit", getd(c, m, "emit", 0));
-    int mode = (int)getd(c, m, "mode", 0);
+    int mode = lc_blend_to_int(getd(c, m, "mode", 0));
     put_bool(c, map, "use_shadeless", mode & MA_SHLESS);
     put_bool(c, map, "use_shadows", mode & MA_SHADOW);
     /* 2.7x: "Cast" (mode2 MA_CASTSHADOW) and "Traceable" (mode MA_TRACEBLE) both gate ray
      * shadows; 2.4x has Traceable only. */
-    bool cast = (mode & MA_TRACEBLE) && (!has(c, m, "mode2") || ((int)getd(c, m, "mode2", 1) & 1));
+    bool cast = (mode & MA_TRACEBLE) && (!has(c, m, "mode2") || (lc_blend_to_int(getd(c, m, "mode2", 1)) & 1));
     put_bool(c, map, "use_cast_shadows", cast);
     put_bool(c, map, "use_ray_shadow_bias", mode & MA_RAYBIAS);
     put_bool(c, map, "use_full_oversampling", mode & MA_FULL_OSA);
@@ -477,7 +477,7 @@ static const lc_blend_block *cd_layer(ctx *c, ref me, const char *cd, int type, 
     snprintf(path, sizeof path, "%s.layers", cd);
     lc_blend_field lf = F(c, me.s, path);
     snprintf(path, sizeof path, "%s.totlayer", cd);
-    int tot = (int)getd(c, me, path, 0);
+    int tot = lc_blend_to_int(getd(c, me, path, 0));
     if (!lf.found || tot <= 0)
         return NULL;
     const lc_blend_block *lb = lc_blend_deref(c->bf, lc_blend_ptr(c->bf, me.b, me.at, lf, 0));
@@ -487,7 +487,7 @@ static const lc_blend_block *cd_layer(ctx *c, ref me, const char *cd, int type, 
         n = (uint64_t)tot;
     for (uint64_t i = 0; i < n; i++) {
         ref l = {lb, lb->data + i * c->bf->structs[s].size, s};
-        if ((int)getd(c, l, "type", -1) != type)
+        if (lc_blend_to_int(getd(c, l, "type", -1)) != type)
             continue;
         if (name) {
             char nm[80];
@@ -531,9 +531,9 @@ static bool alloc_faces(ctx *c, face_set *fs, uint64_t faces, uint64_t corners)
 static bool read_faces(ctx *c, ref me, const char *name, uint32_t totvert, face_set *fs)
 {
     lc_blend_file *bf = c->bf;
-    long long totpoly = (long long)getd(c, me, "totpoly", 0);
-    long long totloop = (long long)getd(c, me, "totloop", 0);
-    long long totface = (long long)getd(c, me, "totface", 0);
+    long long totpoly = lc_blend_to_ll(getd(c, me, "totpoly", 0));
+    long long totloop = lc_blend_to_ll(getd(c, me, "totloop", 0));
+    long long totface = lc_blend_to_ll(getd(c, me, "totface", 0));
     if (totpoly < 0 || totloop < 0 || totface < 0)
         return mesh_fail(c, me.b, name, "negative face or corner count");
     if (totpoly > 0) {
@@ -575,10 +575,10 @@ static bool read_faces(ctx *c, ref me, const char *name, uint32_t totvert, face_
             long long ls, tl;
             if (legacy) {
                 uint64_t at = pb->data + (uint64_t)p * psz;
-                ls = (long long)lc_blend_num(bf, pb, at, fls, 0, -1);
-                tl = (long long)lc_blend_num(bf, pb, at, ftl, 0, -1);
-                fs->mat[p] = (int32_t)lc_blend_num(bf, pb, at, fmat, 0, 0);
-                fs->smooth[p] = ((int)lc_blend_num(bf, pb, at, ffl, 0, 0) & ME_SMOOTH) != 0;
+                ls = lc_blend_to_ll(lc_blend_num(bf, pb, at, fls, 0, -1));
+                tl = lc_blend_to_ll(lc_blend_num(bf, pb, at, ftl, 0, -1));
+                fs->mat[p] = lc_blend_to_int(lc_blend_num(bf, pb, at, fmat, 0, 0));
+                fs->smooth[p] = (lc_blend_to_int(lc_blend_num(bf, pb, at, ffl, 0, 0)) & ME_SMOOTH) != 0;
             } else {
                 ls = (int32_t)lc_blend_u32(bf, offs->data + 4 * (uint64_t)p);
                 tl = (int32_t)lc_blend_u32(bf, offs->data + 4 * (uint64_t)p + 4) - ls;
@@ -590,7 +590,7 @@ static bool read_faces(ctx *c, ref me, const char *name, uint32_t totvert, face_
                                  "outside the mesh's %lld corners (or fewer than 3)", p, ls,
                                  ls + tl - 1, totloop);
             for (long long k = 0; k < tl; k++) {
-                uint32_t v = legacy ? (uint32_t)lc_blend_num(bf, lb, lb->data + (uint64_t)(ls + k) * lsz, fv, 0, 0)
+                uint32_t v = legacy ? lc_blend_to_u32(lc_blend_num(bf, lb, lb->data + (uint64_t)(ls + k) * lsz, fv, 0, 0))
                                     : lc_blend_u32(bf, cv->data + 4 * (uint64_t)(ls + k));
                 if (v >= totvert)
                     return mesh_fail(c, legacy ? lb : cv, name, "face %lld uses vertex %u of %u",
@@ -625,15 +625,15 @@ static bool read_faces(ctx *c, ref me, const char *name, uint32_t totvert, face_
             uint64_t at = fb->data + (uint64_t)f * sz;
             uint32_t v[4];
             for (int k = 0; k < 4; k++)
-                v[k] = (uint32_t)lc_blend_num(bf, fb, at, fv[k], 0, 0);
+                v[k] = lc_blend_to_u32(lc_blend_num(bf, fb, at, fv[k], 0, 0));
             int nv = v[3] == 0 ? 3 : 4; /* test_index_face keeps 0 out of v4 of a quad */
             for (int k = 0; k < nv; k++) {
                 if (v[k] >= totvert)
                     return mesh_fail(c, fb, name, "face %lld uses vertex %u of %u", f, v[k], totvert);
                 fs->corner[used++] = v[k];
             }
-            fs->mat[f] = (int32_t)lc_blend_num(bf, fb, at, fmat, 0, 0);
-            fs->smooth[f] = ((int)lc_blend_num(bf, fb, at, ffl, 0, 0) & ME_SMOOTH) != 0;
+            fs->mat[f] = lc_blend_to_int(lc_blend_num(bf, fb, at, fmat, 0, 0));
+            fs->smooth[f] = (lc_blend_to_int(lc_blend_num(bf, fb, at, ffl, 0, 0)) & ME_SMOOTH) != 0;
             fs->start[f + 1] = used;
         }
         return true;
@@ -647,7 +647,7 @@ static bool read_positions(ctx *c, ref me, const char *name, const float m[4][4]
                            float **out)
 {
     lc_blend_file *bf = c->bf;
-    long long totvert = (long long)getd(c, me, "totvert", 0);
+    long long totvert = lc_blend_to_ll(getd(c, me, "totvert", 0));
     if (totvert < 0 || totvert > (1 << 26))
         return mesh_fail(c, me.b, name, "vertex count %lld out of range (0…2^26)", totvert);
     *count = (uint32_t)totvert;
@@ -693,13 +693,13 @@ static bool read_positions(ctx *c, ref me, const char *name, const float m[4][4]
 /* The material of slot `k` (0-based) of an object: object or data slot per matbits/colbits. */
 static uint64_t slot_material(ctx *c, ref ob, ref me, int k)
 {
-    int ob_tot = (int)getd(c, ob, "totcol", 0), me_tot = (int)getd(c, me, "totcol", 0);
+    int ob_tot = lc_blend_to_int(getd(c, ob, "totcol", 0)), me_tot = lc_blend_to_int(getd(c, me, "totcol", 0));
     bool from_ob = false;
     if (has(c, ob, "matbits")) {
         const lc_blend_block *mb = lc_blend_deref(c->bf, getp(c, ob, "matbits"));
         from_ob = mb && (uint64_t)k < mb->len && c->bf->buf[mb->data + (uint64_t)k];
     } else {
-        from_ob = ((int)getd(c, ob, "colbits", 0) >> k & 1) != 0;
+        from_ob = (lc_blend_to_int(getd(c, ob, "colbits", 0)) >> k & 1) != 0;
     }
     const lc_blend_block *arr;
     if (from_ob && k < ob_tot)
@@ -741,7 +741,7 @@ static bool mesh_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     double det = (double)m[0][0] * ((double)m[1][1] * m[2][2] - (double)m[1][2] * m[2][1]) -
                  (double)m[1][0] * ((double)m[0][1] * m[2][2] - (double)m[0][2] * m[2][1]) +
                  (double)m[2][0] * ((double)m[0][1] * m[1][2] - (double)m[0][2] * m[1][1]);
-    int ob_tot = (int)getd(c, ob, "totcol", 0), me_tot = (int)getd(c, me, "totcol", 0);
+    int ob_tot = lc_blend_to_int(getd(c, ob, "totcol", 0)), me_tot = lc_blend_to_int(getd(c, me, "totcol", 0));
     int slots = ob_tot > me_tot ? ob_tot : me_tot;
     if (slots > 32767)
         slots = 32767;
@@ -837,7 +837,7 @@ static void falloff_curve(ctx *c, ref la, lc_yaml_node *lamp, const char *name)
     if (cmap < 0 || !fcm.found)
         return;
     ref cur = {cm.b, cm.at + fcm.offset, cmap}; /* cm[0] */
-    int tot = (int)getd(c, cur, "totpoint", 0);
+    int tot = lc_blend_to_int(getd(c, cur, "totpoint", 0));
     ref pts = deref(c, getp(c, cur, "curve"), "CurveMapPoint");
     int sp = lc_blend_struct_index(c->bf, "CurveMapPoint");
     uint64_t have = lc_blend_elements(c->bf, pts.b, sp);
@@ -854,16 +854,16 @@ static void falloff_curve(ctx *c, ref la, lc_yaml_node *lamp, const char *name)
         ref p = {pts.b, pts.b->data + (uint64_t)i * psz, sp};
         float xy[2] = {(float)getd(c, p, "x", 0), (float)getd(c, p, "y", 0)};
         add(c, points, vec(c, xy, 2));
-        int flag = (int)getd(c, p, "flag", 0);
+        int flag = lc_blend_to_int(getd(c, p, "flag", 0));
         add(c, handles, scalar(c, flag & 2 ? "VECTOR" : flag & 4 ? "AUTO_CLAMPED" : "AUTO", true));
     }
     put(c, curve, "points", points);
     put(c, curve, "handle_types", handles);
-    put_enum(c, curve, "extend", ((int)getd(c, cur, "flag", 0) & 1) ? "EXTRAPOLATED" : "HORIZONTAL");
-    put_bool(c, curve, "use_clip", (int)getd(c, cm, "flag", 1) & 1);
+    put_enum(c, curve, "extend", (lc_blend_to_int(getd(c, cur, "flag", 0)) & 1) ? "EXTRAPOLATED" : "HORIZONTAL");
+    put_bool(c, curve, "use_clip", lc_blend_to_int(getd(c, cm, "flag", 1)) & 1);
     float clip[4] = {(float)getd(c, cm, "clipr.xmin", 0), (float)getd(c, cm, "clipr.xmax", 1),
                      (float)getd(c, cm, "clipr.ymin", 0), (float)getd(c, cm, "clipr.ymax", 1)};
-    if (((int)getd(c, cm, "flag", 1) & 1) && (clip[2] != 0 || clip[3] != 1))
+    if ((lc_blend_to_int(getd(c, cm, "flag", 1)) & 1) && (clip[2] != 0 || clip[3] != 1))
         warn(c, "lamp \"%s\": the falloff curve's clipping range y %g…%g is not 0…1 (0…1 used)",
              name, (double)clip[2], (double)clip[3]);
     put(c, lamp, "falloff_curve", curve);
@@ -882,8 +882,8 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     c->label = label(c, la.b, "lamp", name);
     float m[4][4];
     obmat(c, ob, m);
-    int type = (int)getd(c, la, "type", 0);
-    int mode = (int)getd(c, la, "mode", 0);
+    int type = lc_blend_to_int(getd(c, la, "type", 0));
+    int mode = lc_blend_to_int(getd(c, la, "mode", 0));
     static const char *const types[] = {"POINT", "SUN", "SPOT", "HEMI", "AREA"};
     if (type < 0 || type > 4) {
         warn(c, "lamp \"%s\": unknown lamp type %d (read as a point lamp)", name, type);
@@ -916,7 +916,7 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
         put_num(c, l, "distance", getd(c, la, "dist", 20));
     int falloff;
     if (has(c, la, "falloff_type") && at_least(bf, 245, 1)) {
-        falloff = (int)getd(c, la, "falloff_type", 1);
+        falloff = lc_blend_to_int(getd(c, la, "falloff_type", 1));
     } else {
         /* Blender 2.45.1 versioning: the old Quad button → Lin/Quad Weighted. */
         falloff = mode & LA_QUAD ? 4 : 1;
@@ -950,7 +950,7 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
     bool ray = modern ? (mode & 1) != 0 : (mode & LA_SHAD_RAY) != 0;
     bool buf = !modern && (mode & LA_SHAD_BUF) && type == 2;
     /* a spot's BUFFER_SHADOW is warned about by the loader (lamp_warnings.c) */
-    int method = (int)getd(c, la, "ray_samp_method", 1);
+    int method = lc_blend_to_int(getd(c, la, "ray_samp_method", 1));
     if (type == 3) {
         /* hemi lamps never cast shadows and have none of the shadow keys */
     } else if (type != 4) {
@@ -958,7 +958,7 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
         if (method == 0)
             method = 1;
         put_enum(c, l, "shadow_ray_sample_method", method == 2 ? "CONSTANT_QMC" : "ADAPTIVE_QMC");
-        put_int(c, l, "shadow_ray_samples", (long long)getd(c, la, "ray_samp", 1));
+        put_int(c, l, "shadow_ray_samples", lc_blend_to_ll(getd(c, la, "ray_samp", 1)));
         put_num(c, l, "shadow_soft_size", has(c, la, "radius") && modern ? getd(c, la, "radius", 0.1)
                                                                        : getd(c, la, "area_size", 0.1));
     } else {
@@ -967,18 +967,18 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
             method = 0;
         put_enum(c, l, "shadow_ray_sample_method",
                  method == 2 ? "CONSTANT_QMC" : method == 0 ? "CONSTANT_JITTERED" : "ADAPTIVE_QMC");
-        put_int(c, l, "shadow_ray_samples_x", (long long)getd(c, la, "ray_samp", 1));
-        int shape = (int)getd(c, la, "area_shape", 0);
+        put_int(c, l, "shadow_ray_samples_x", lc_blend_to_ll(getd(c, la, "ray_samp", 1)));
+        int shape = lc_blend_to_int(getd(c, la, "area_shape", 0));
         if (shape > 1)
             warn(c, "lamp \"%s\": area shape %d is not Square or Rectangle (Square used)", name, shape);
         put_enum(c, l, "shape", shape == 1 ? "RECTANGLE" : "SQUARE");
         put_num(c, l, "size", getd(c, la, "area_size", 1));
         if (shape == 1) {
             put_num(c, l, "size_y", getd(c, la, "area_sizey", 1));
-            put_int(c, l, "shadow_ray_samples_y", (long long)getd(c, la, "ray_sampy", 1));
+            put_int(c, l, "shadow_ray_samples_y", lc_blend_to_ll(getd(c, la, "ray_sampy", 1)));
         }
         put_num(c, l, "gamma", getd(c, la, "k", 1));
-        int st = (int)getd(c, la, "ray_samp_type", 0);
+        int st = lc_blend_to_int(getd(c, la, "ray_samp_type", 0));
         put_bool(c, l, "use_umbra", st & 2);
         put_bool(c, l, "use_dither", st & 4);
         put_bool(c, l, "use_jitter", st & 8);
@@ -1006,7 +1006,7 @@ static bool lamp_object(ctx *c, ref ob, const char *name, uint32_t lay, lc_yaml_
         put_bool(c, l, "use_square", mode & LA_SQUARE);
         put_bool(c, l, "use_halo", mode & LA_HALO);
         put_num(c, l, "halo_intensity", getd(c, la, "haint", 1));
-        long long step = (long long)getd(c, la, "shadhalostep", 0);
+        long long step = lc_blend_to_ll(getd(c, la, "shadhalostep", 0));
         put_int(c, l, "halo_step", step < 0 ? 0 : step > 12 ? 12 : step);
         if (mode & LA_HALO)
             warn(c, "lamp \"%s\": spot halos are not supported", name);
@@ -1035,7 +1035,7 @@ static bool object(ctx *c, ref ob, objects_arg *a)
         warn(c, "object \"%s\": linked from a library file (skipped)", name);
         return true;
     }
-    if ((int)getd(c, ob, "restrictflag", 0) & OB_RESTRICT_RENDER)
+    if (lc_blend_to_int(getd(c, ob, "restrictflag", 0)) & OB_RESTRICT_RENDER)
         return true;
     /* A parent chain must end. */
     uint64_t p = getp(c, ob, "parent");
@@ -1049,10 +1049,10 @@ static bool object(ctx *c, ref ob, objects_arg *a)
         }
         p = getp(c, q, "parent");
     }
-    uint32_t lay = a->modern ? 1 : (uint32_t)getd(c, ob, "lay", 1) & 0xFFFFF;
+    uint32_t lay = a->modern ? 1 : lc_blend_to_u32(getd(c, ob, "lay", 1)) & 0xFFFFF;
     if (!lay)
         return true;
-    int type = (int)getd(c, ob, "type", 0);
+    int type = lc_blend_to_int(getd(c, ob, "type", 0));
     /* Modifiers, particles, duplis: one warning each. */
     uint64_t md = getp(c, ob, "modifiers.first");
     for (int guard = 0; md && guard < 256; guard++) {
@@ -1061,13 +1061,13 @@ static bool object(ctx *c, ref ob, objects_arg *a)
             break;
         char mn[80];
         lc_blend_str(c->bf, mr.b, mr.at, F(c, mr.s, "name"), mn, sizeof mn);
-        if ((int)getd(c, mr, "mode", 0) & 2)
+        if (lc_blend_to_int(getd(c, mr, "mode", 0)) & 2)
             warn(c, "object \"%s\": modifier \"%s\" is not applied (rendered unmodified)", name, mn);
         md = lc_blend_raw_ptr(c->bf, mr.at);
     }
     if (getp(c, ob, "particlesystem.first"))
         warn(c, "object \"%s\": particle systems are not supported (not rendered)", name);
-    int transflag = (int)getd(c, ob, "transflag", 0);
+    int transflag = lc_blend_to_int(getd(c, ob, "transflag", 0));
     if (transflag & ((1 << 4) | (1 << 8) | (1 << 9)))
         warn(c, "object \"%s\": duplication (dupli-verts/faces/group) is not supported (only the "
              "object itself is rendered)", name);
@@ -1126,13 +1126,13 @@ static void render_section(ctx *c, ref sc, lc_yaml_node *root, uint32_t lay)
     lc_blend_field fr = F(c, sc.s, "r");
     ref r = {sc.b, sc.at + fr.offset, fr.struct_index};
     lc_yaml_node *m = node(c, LC_YAML_MAPPING);
-    put_int(c, m, "resolution_x", (long long)getd(c, r, "xsch", 800));
-    put_int(c, m, "resolution_y", (long long)getd(c, r, "ysch", 600));
-    put_int(c, m, "resolution_percentage", (long long)getd(c, r, "size", 100));
-    int mode = (int)getd(c, r, "mode", 0);
+    put_int(c, m, "resolution_x", lc_blend_to_ll(getd(c, r, "xsch", 800)));
+    put_int(c, m, "resolution_y", lc_blend_to_ll(getd(c, r, "ysch", 600)));
+    put_int(c, m, "resolution_percentage", lc_blend_to_ll(getd(c, r, "size", 100)));
+    int mode = lc_blend_to_int(getd(c, r, "mode", 0));
     put_bool(c, m, "use_antialiasing", mode & R_OSA);
     if (has(c, r, "osa")) {
-        int osa = (int)getd(c, r, "osa", 8);
+        int osa = lc_blend_to_int(getd(c, r, "osa", 8));
         if (osa != 5 && osa != 8 && osa != 11 && osa != 16) {
             warn(c, "render: OSA %d samples is not 5, 8, 11 or 16 (8 used)", osa);
             osa = 8;
@@ -1140,7 +1140,7 @@ static void render_section(ctx *c, ref sc, lc_yaml_node *root, uint32_t lay)
         put_int(c, m, "antialiasing_samples", osa);
     }
     if (has(c, r, "filtertype")) {
-        int ft = (int)getd(c, r, "filtertype", 5);
+        int ft = lc_blend_to_int(getd(c, r, "filtertype", 5));
         put_enum(c, m, "pixel_filter_type", ft >= 0 && ft <= 6 ? filter_names[ft] : "GAUSSIAN");
     }
     put_num(c, m, "filter_size", getd(c, r, "gauss", 1));
@@ -1170,7 +1170,7 @@ static void render_section(ctx *c, ref sc, lc_yaml_node *root, uint32_t lay)
         if (getd(c, sc, "view_settings.exposure", 0) != 0 || getd(c, sc, "view_settings.gamma", 1) != 1)
             warn(c, "render: the colour management exposure/gamma are not applied");
     } else if (has(c, r, "color_mgt_flag")) {
-        cm = ((int)getd(c, r, "color_mgt_flag", 0) & 1) ? "SRGB" : "NONE";
+        cm = (lc_blend_to_int(getd(c, r, "color_mgt_flag", 0)) & 1) ? "SRGB" : "NONE";
     }
     put_enum(c, m, "color_management", cm);
     char engine[40];
@@ -1205,7 +1205,7 @@ static void world_section(ctx *c, ref sc, lc_yaml_node *root)
     if (has(c, w, "zenr"))
         put_vec(c, m, "zenith_color", zen, 3);
     put_vec(c, m, "ambient_color", amb, 3);
-    int sky = (int)getd(c, w, "skytype", 0);
+    int sky = lc_blend_to_int(getd(c, w, "skytype", 0));
     put_bool(c, m, "use_sky_blend", sky & 1);
     if (sky & 6)
         warn(c, "world \"%s\": Real/Paper sky is not supported (plain blend used)", name);
@@ -1213,7 +1213,7 @@ static void world_section(ctx *c, ref sc, lc_yaml_node *root)
     if (ex != 0 || range != 1)
         warn(c, "world \"%s\": exposure %g / range %g (BI's exposure correction) is not applied",
              name, ex, range);
-    int mode = (int)getd(c, w, "mode", 0);
+    int mode = lc_blend_to_int(getd(c, w, "mode", 0));
     if (mode & 1)
         warn(c, "world \"%s\": mist is not supported (ignored)", name);
     if (c->compat == 279 ? (mode & (16 | 64 | 128)) : (mode & 16))
@@ -1231,13 +1231,13 @@ static bool camera_section(ctx *c, ref sc, lc_yaml_node *root, const char *scene
     char name[300];
     id_name(c, ob, name, sizeof name);
     ref ca = deref(c, getp(c, ob, "data"), "Camera");
-    if (!ca.b || (int)getd(c, ob, "type", 0) != OB_CAMERA)
+    if (!ca.b || lc_blend_to_int(getd(c, ob, "type", 0)) != OB_CAMERA)
         return lc_blend_fail(c->bf, ob.b, "scene \"%s\": its camera \"%s\" is not a camera object",
                              scene_name, name), false;
     const char *saved = c->label;
     c->label = label(c, ob.b, "camera", name);
     lc_yaml_node *m = node(c, LC_YAML_MAPPING);
-    int type = (int)getd(c, ca, "type", 0);
+    int type = lc_blend_to_int(getd(c, ca, "type", 0));
     if (type == 2)
         warn(c, "camera \"%s\": panoramic cameras are not supported (perspective used)", name);
     put_enum(c, m, "type", type == 1 ? "ORTHO" : "PERSP");
@@ -1245,7 +1245,7 @@ static bool camera_section(ctx *c, ref sc, lc_yaml_node *root, const char *scene
     if (has(c, ca, "sensor_x")) {
         put_num(c, m, "sensor_width", getd(c, ca, "sensor_x", 32));
         put_num(c, m, "sensor_height", getd(c, ca, "sensor_y", 18));
-        int fit = (int)getd(c, ca, "sensor_fit", 0);
+        int fit = lc_blend_to_int(getd(c, ca, "sensor_fit", 0));
         put_enum(c, m, "sensor_fit", fit == 1 ? "HORIZONTAL" : fit == 2 ? "VERTICAL" : "AUTO");
     }
     put_num(c, m, "ortho_scale", getd(c, ca, "ortho_scale", 6));
@@ -1338,7 +1338,7 @@ lc_status lc_blend_read(const void *data, size_t size, const char *file, const c
     put_enum(&c, root, "format", "lucerna/1");
     put(&c, root, "compat", scalar(&c, c.compat == 249 ? "2.49" : "2.79", false));
     bool modern = bf.version >= 280;
-    uint32_t lay = modern ? 1 : (uint32_t)getd(&c, sc, "lay", 1) & 0xFFFFF;
+    uint32_t lay = modern ? 1 : lc_blend_to_u32(getd(&c, sc, "lay", 1)) & 0xFFFFF;
     if (!lay)
         lay = 1;
     render_section(&c, sc, root, lay);
